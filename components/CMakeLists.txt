@@ -1,0 +1,3 @@
+# The flight software: one folder per component. `core` is the DDS-free
+# algorithms library every component builds on; `bus` is the typed seam to DDS.
+add_subdirectory(core)

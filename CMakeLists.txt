@@ -60,6 +60,7 @@ function(mvip_add_benchmark)
   target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
+add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(ground)
 if(MVIP_BUILD_TESTS)

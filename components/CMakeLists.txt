@@ -1,3 +1,4 @@
 # The flight software: one folder per component. `core` is the DDS-free
 # algorithms library every component builds on; `bus` is the typed seam to DDS.
 add_subdirectory(core)
+add_subdirectory(bus)

@@ -1,0 +1,21 @@
+# The typed bus seam. mvip_bus_api: message types, topics, QoS profiles,
+# participant interface, stack selection (no DDS headers). One backend per
+# stack implements it; mvip_bus adds create_participant(), which picks the
+# backend at run time.
+add_library(mvip_bus_api STATIC
+  src/qos.cpp src/participant_config.cpp src/messages.cpp src/wire_bounds.cpp)
+target_include_directories(mvip_bus_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mvip_bus_api PUBLIC mvip_core)
+target_compile_definitions(mvip_bus_api PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds")
+set_target_properties(mvip_bus_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(fastdds)
+add_subdirectory(cyclone)
+
+add_library(mvip_bus STATIC src/create_participant.cpp)
+target_link_libraries(mvip_bus PUBLIC mvip_bus_api PRIVATE mvip_bus_fastdds mvip_bus_cyclone)
+
+file(GLOB MVIP_BUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
+if(MVIP_BUS_TESTS)
+  mvip_add_test(NAME mvip_bus_tests SOURCES ${MVIP_BUS_TESTS} LIBS mvip_bus LABELS unit TIMEOUT 60)
+endif()

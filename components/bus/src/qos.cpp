@@ -1,0 +1,44 @@
+#include "mvip/bus/qos.hpp"
+
+namespace mvip::bus {
+
+using std::chrono::milliseconds;
+
+QosSpec qos_for(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kControlLoop:
+      // Best effort: a late loop sample is worthless, a retransmission only
+      // delays the next one. The deadline (4 loop periods) lets readers see a
+      // silent writer within 2 ms.
+      return {Reliability::kBestEffort, Durability::kVolatile, History::kKeepLast, 1, milliseconds(2), {}, 0, 0};
+    case QosProfile::kCommand:
+      // Volatile on purpose: a restarted mode manager must not execute
+      // commands that were sent before it started.
+      return {Reliability::kReliable, Durability::kVolatile, History::kKeepAll, 1, {}, {}, 0, 256};
+    case QosProfile::kCommandStatus:
+      return {Reliability::kReliable, Durability::kTransientLocal, History::kKeepLast, 1, {}, {}, 0, 0};
+    case QosProfile::kTelemetry:
+      return {Reliability::kReliable, Durability::kVolatile, History::kKeepLast, 16, {}, {}, 0, 0};
+    case QosProfile::kEvent:
+      return {Reliability::kReliable, Durability::kTransientLocal, History::kKeepLast, 64, {}, {}, 0, 0};
+    case QosProfile::kHealth:
+      // Lease of 500 ms: health notices a killed process within a second
+      // even between its 1 Hz reports.
+      return {Reliability::kReliable, Durability::kVolatile, History::kKeepLast, 1, {}, milliseconds(500), 0, 0};
+  }
+  return {};
+}
+
+const char* to_string(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kControlLoop: return "control_loop";
+    case QosProfile::kCommand: return "command";
+    case QosProfile::kCommandStatus: return "command_status";
+    case QosProfile::kTelemetry: return "telemetry";
+    case QosProfile::kEvent: return "event";
+    case QosProfile::kHealth: return "health";
+  }
+  return "unknown";
+}
+
+}  // namespace mvip::bus

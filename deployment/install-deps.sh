@@ -15,7 +15,7 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # verification plots, namespace tests, network checks
-  gnuplot-nox iproute2 procps tmux
+  gnuplot-nox iproute2 procps tmux tcpdump
 )
 
 missing=()

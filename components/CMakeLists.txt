@@ -2,3 +2,4 @@
 # algorithms library every component builds on; `bus` is the typed seam to DDS.
 add_subdirectory(core)
 add_subdirectory(bus)
+add_subdirectory(runtime)

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Runs the Google Benchmark targets and prints the median of 5 repetitions
+# of every benchmark (the figures docs/performance.md reports).
+#   deployment/run-benchmarks.sh BUILD_DIR [extra google-benchmark flags]
+set -euo pipefail
+BUILD="${1:?usage: run-benchmarks.sh BUILD_DIR [flags]}"
+shift
+status=0
+for bench in "$BUILD"/components/*/mvip_*_bench; do
+  [ -x "$bench" ] || continue
+  echo "== $(basename "$bench")"
+  "$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_display_aggregates_only=true "$@" 2>&1 | grep -E "_median|^Benchmark|^-" || status=1
+done
+exit $status

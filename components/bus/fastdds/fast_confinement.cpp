@@ -1,0 +1,85 @@
+// Fast DDS fails open: a missing or malformed profile only logs an error and
+// the participant falls back to builtin transports (multicast on every
+// interface). So the backend proves confinement on the QoS it will actually
+// use, and refuses otherwise.
+//
+// Other profile files (FASTRTPS_DEFAULT_PROFILES_FILE, DEFAULT_FASTRTPS_PROFILES.xml
+// in the working directory) cannot weaken this: Fast DDS loads them at the
+// first create_participant(), after our file, and refuses their duplicates
+// of our profile names (measured); their is_default_profile entries change
+// only factory/publisher/subscriber defaults, which this backend never uses
+// (endpoint, topic, publisher and subscriber QoS are built from
+// default-constructed objects, and the participant QoS checked below is the
+// one used).
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/SocketTransportDescriptor.h>
+#include <filesystem>
+#include <string>
+
+#include "fast_core.hpp"
+
+namespace mvip::bus::fast {
+
+namespace {
+
+[[noreturn]] void refuse(const ParticipantConfig& c, const std::string& what) {
+  throw ConfinementError("Fast DDS profile file '" + c.fastdds_profile_file + "': " + what +
+                         "; refusing to create participant '" + c.name + "'");
+}
+
+// Environment settings with which Fast DDS 2.9 adds discovery peers of its
+// own choosing behind the profile's back.
+void check_environment(const ParticipantConfig& c) {
+  for (const char* var : {"ROS_DISCOVERY_SERVER", "FASTDDS_ENVIRONMENT_FILE"}) {
+    const char* v = std::getenv(var);
+    if (v != nullptr && *v != '\0') {
+      refuse(c, std::string("environment variable ") + var + "='" + v +
+                    "' would make Fast DDS add discovery peers the profile does not name; unset it");
+    }
+  }
+}
+
+void load_profile_file(const ParticipantConfig& c) {
+  std::error_code ec;
+  if (c.fastdds_profile_file.empty()) refuse(c, "no profile file configured (MVIP_FASTDDS_PROFILE)");
+  if (!std::filesystem::is_regular_file(c.fastdds_profile_file, ec)) refuse(c, "file does not exist");
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(c.fastdds_profile_file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    refuse(c, "not a valid Fast DDS XML profile file (malformed XML or unknown element; Fast DDS logged the cause)");
+  }
+}
+
+void check_transports(const ParticipantConfig& c, const dds::DomainParticipantQos& qos) {
+  const auto& transport = qos.transport();
+  const std::string profile = "profile '" + c.fastdds_profile_name + "'";
+  if (transport.use_builtin_transports) {
+    refuse(c, profile + " leaves useBuiltinTransports true (builtin UDP announces on every interface "
+                        "by multicast); set it false and name a whitelisted userTransport");
+  }
+  if (transport.user_transports.empty()) refuse(c, profile + " names no userTransports");
+  for (const auto& descriptor : transport.user_transports) {
+    auto socket = std::dynamic_pointer_cast<eprosima::fastdds::rtps::SocketTransportDescriptor>(descriptor);
+    if (socket && socket->interfaceWhiteList.empty()) {
+      refuse(c, profile + " has a UDP/TCP transport with an empty interfaceWhiteList "
+                          "(it would bind every interface); whitelist the interfaces to use, e.g. 127.0.0.1");
+    }
+  }
+}
+
+}  // namespace
+
+dds::DomainParticipantQos confined_participant_qos(const ParticipantConfig& config) {
+  check_environment(config);
+  load_profile_file(config);
+  dds::DomainParticipantQos qos;
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  if (factory->get_participant_qos_from_profile(config.fastdds_profile_name, qos) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    refuse(config, "no participant profile named '" + config.fastdds_profile_name +
+                       "' (MVIP_FASTDDS_PROFILE_NAME) among the loaded profiles");
+  }
+  check_transports(config, qos);
+  return qos;
+}
+
+}  // namespace mvip::bus::fast

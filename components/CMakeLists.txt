@@ -3,3 +3,4 @@
 add_subdirectory(core)
 add_subdirectory(bus)
 add_subdirectory(runtime)
+add_subdirectory(health)

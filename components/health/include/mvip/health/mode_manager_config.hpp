@@ -1,0 +1,38 @@
+// Thresholds and time bounds of the mode manager. The numbers are those of
+// docs/operations.md ("Modes"); change both together.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace mvip::health {
+
+// "Settled at the centre": every component of pose and velocity inside its
+// bound, continuously for hold_s. The bounds are ~100x the closed-loop
+// static noise (< 1 um, paper section 5) so that noise never unsettles a
+// settled floater, yet tight against the +/-5 mm stroke.
+struct SettledThresholds {
+  double position_m = 50e-6;
+  double angle_rad = 0.5e-3;
+  double velocity_mps = 0.2e-3;
+  double rate_radps = 2e-3;
+  double hold_s = 0.5;  // longer than the slowest closed-loop transient's ringing
+};
+
+// Default goal timeouts (ModeCommand.timeout_s == 0). A command may ask for
+// any timeout in (0, max_timeout_s].
+struct ModeTimeouts {
+  double levitate_s = 10.0;
+  double isolate_s = 10.0;
+  double calibrate_s = 300.0;
+  double lock_s = 10.0;
+  double max_timeout_s = 600.0;
+};
+
+struct ModeManagerConfig {
+  SettledThresholds settled{};
+  ModeTimeouts timeouts{};
+  std::size_t command_id_window = 256;  // recent ids remembered for duplicate rejection
+};
+
+}  // namespace mvip::health

@@ -1,0 +1,38 @@
+// What the health component knows about the platform at one step, gathered
+// by its main loop from the bus (StateEstimate, the plant's or drivers'
+// HealthStatus, the calibration result) and from the FaultMonitor. The
+// ModeManager decides goals and preconditions from this alone.
+#pragma once
+
+#include <string>
+
+#include "mvip/core/types.hpp"
+
+namespace mvip::health {
+
+enum class CalibrationProgress { kIdle, kRunning, kConverged, kAborted };
+
+struct PlatformObservation {
+  // Latest StateEstimate (pose relative to the centre; velocity).
+  bool estimate_valid = false;
+  core::Vec6 pose = core::Vec6::Zero();
+  core::Vec6 velocity = core::Vec6::Zero();
+
+  bool clamped = true;       // clamps engaged on the floater
+  bool lifted_off = false;   // clamps open and the floater free of them
+  bool coils_off = true;     // every coil current at zero
+
+  bool compensation_active = false;  // control runs ISOLATE's acceleration feed-forward
+
+  // The run started by the current CALIBRATE command; main resets it to
+  // kRunning when a run starts so that an old result never completes a new run.
+  CalibrationProgress calibration = CalibrationProgress::kIdle;
+  std::string calibration_detail;  // why it aborted
+
+  // From the FaultMonitor.
+  bool controllable = true;        // the healthy coils span all six wrenches
+  bool fault_active = false;       // a condition that orders an emergency lock holds
+  std::string fault_reason;
+};
+
+}  // namespace mvip::health

@@ -1,0 +1,163 @@
+// Each command completes exactly when its goal is observed: LEVITATE lifted
+// off and settled for the hold time, ISOLATE compensating and settled,
+// CALIBRATE's run finished (back to LEVITATE), LOCK clamped with coils off.
+#include <gtest/gtest.h>
+
+#include "mvip/health/mode_manager.hpp"
+
+using namespace mvip;
+using namespace mvip::health;
+using msg::AckStage;
+using msg::Mode;
+
+namespace {
+
+constexpr std::uint64_t kMs = 1'000'000;
+
+msg::ModeCommand command(std::uint64_t id, Mode m) { return msg::ModeCommand{id, m, "ground", 0, 0.0}; }
+
+PlatformObservation floating(double x_m = 0.0) {
+  PlatformObservation o;
+  o.estimate_valid = true;
+  o.clamped = false;
+  o.lifted_off = true;
+  o.coils_off = false;
+  o.pose(0) = x_m;
+  return o;
+}
+
+// Feeds `o` every 100 ms over [t, t + span); returns the first ack produced.
+std::optional<msg::CommandAck> feed(ModeManager& m, const PlatformObservation& o, std::uint64_t& t,
+                                    std::uint64_t span_ns) {
+  std::optional<msg::CommandAck> first;
+  for (const std::uint64_t end = t + span_ns; t < end; t += 100 * kMs) {
+    auto acks = m.update(o, t);
+    if (!first && !acks.empty()) first = acks.front();
+  }
+  return first;
+}
+
+ModeManager levitating(std::uint64_t& t) {
+  ModeManager m;
+  m.handle(command(100, Mode::kLevitate), t);
+  feed(m, floating(), t, 700 * kMs);
+  return m;
+}
+
+}  // namespace
+
+TEST(ModeCommandGoals, LevitateCompletesOnlyAfterTheHoldTimeSettled) {
+  ModeManager m;
+  std::uint64_t t = 0;
+  m.handle(command(1, Mode::kLevitate), t);
+  EXPECT_FALSE(feed(m, floating(), t, 500 * kMs)) << "0.4 s settled is shorter than the 0.5 s hold";
+  const auto done = feed(m, floating(), t, 100 * kMs);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->stage, AckStage::kCompleted);
+  EXPECT_EQ(done->command_id, 1u);
+  EXPECT_EQ(m.mode(), Mode::kLevitate);
+  EXPECT_EQ(m.state().active_command_id, 0u);
+}
+
+TEST(ModeCommandGoals, ClampedFloaterAtTheCentreIsNotSettled) {
+  ModeManager m;
+  std::uint64_t t = 0;
+  m.handle(command(1, Mode::kLevitate), t);
+  PlatformObservation clamped;  // pose zero, but still on the clamps
+  clamped.estimate_valid = true;
+  EXPECT_FALSE(feed(m, clamped, t, 2000 * kMs));
+}
+
+TEST(ModeCommandGoals, ExcursionOutsideTheBoundRestartsTheHold) {
+  ModeManager m;
+  std::uint64_t t = 0;
+  m.handle(command(1, Mode::kLevitate), t);
+  feed(m, floating(), t, 400 * kMs);
+  feed(m, floating(60e-6), t, 100 * kMs);  // 60 um > 50 um bound
+  EXPECT_FALSE(feed(m, floating(40e-6), t, 500 * kMs)) << "40 um is inside; hold restarted";
+  EXPECT_TRUE(feed(m, floating(40e-6), t, 100 * kMs));
+}
+
+TEST(ModeCommandGoals, IsolateIsRefusedUntilSettled) {
+  std::uint64_t t = 0;
+  ModeManager m = levitating(t);
+  m.update(floating(1e-3), t);  // 1 mm off the centre
+  const auto acks = m.handle(command(2, Mode::kIsolate), t);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].stage, AckStage::kRejected);
+  EXPECT_NE(acks[0].reason.find("not settled"), std::string::npos) << acks[0].reason;
+  EXPECT_EQ(m.mode(), Mode::kLevitate);
+}
+
+TEST(ModeCommandGoals, IsolateCompletesWhenCompensatingAndSettled) {
+  std::uint64_t t = 0;
+  ModeManager m = levitating(t);
+  ASSERT_EQ(m.handle(command(2, Mode::kIsolate), t).back().stage, AckStage::kExecuting);
+  EXPECT_FALSE(feed(m, floating(), t, 1000 * kMs)) << "settled but compensation not active";
+  auto o = floating();
+  o.compensation_active = true;
+  const auto done = feed(m, o, t, 600 * kMs);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->stage, AckStage::kCompleted);
+  EXPECT_EQ(m.mode(), Mode::kIsolate);
+}
+
+TEST(ModeCommandGoals, CalibrationConvergedReturnsToLevitateThenCompletes) {
+  std::uint64_t t = 0;
+  ModeManager m = levitating(t);
+  m.handle(command(2, Mode::kCalibrate), t);
+  auto o = floating();
+  o.calibration = CalibrationProgress::kRunning;
+  EXPECT_FALSE(feed(m, o, t, 1000 * kMs));
+  o.calibration = CalibrationProgress::kConverged;
+  const auto acks = m.update(o, t);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].stage, AckStage::kCompleted);
+  EXPECT_EQ(acks[0].current_mode, Mode::kLevitate);
+  EXPECT_EQ(m.mode(), Mode::kLevitate);
+}
+
+TEST(ModeCommandGoals, CalibrationAbortedReturnsToLevitateAndFailsWithTheReason) {
+  std::uint64_t t = 0;
+  ModeManager m = levitating(t);
+  m.handle(command(2, Mode::kCalibrate), t);
+  auto o = floating();
+  o.calibration = CalibrationProgress::kAborted;
+  o.calibration_detail = "RLS diverged";
+  const auto acks = m.update(o, t);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].stage, AckStage::kFailed);
+  EXPECT_EQ(acks[0].reason, "calibration aborted: RLS diverged");
+  EXPECT_EQ(m.mode(), Mode::kLevitate);
+}
+
+TEST(ModeCommandGoals, LockCompletesWhenClampedWithCoilsOff) {
+  std::uint64_t t = 0;
+  ModeManager m = levitating(t);
+  m.handle(command(2, Mode::kLocked), t);
+  EXPECT_EQ(m.mode(), Mode::kLocking);
+  auto o = floating();
+  o.clamped = true;  // clamps closed but coils still driven
+  EXPECT_FALSE(feed(m, o, t, 500 * kMs));
+  o.coils_off = true;
+  o.lifted_off = false;
+  const auto acks = m.update(o, t);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].stage, AckStage::kCompleted);
+  EXPECT_EQ(m.mode(), Mode::kLocked);
+  auto events = m.take_events();
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back().code, 100u);
+  EXPECT_EQ(events.back().text, "mode LOCKING -> LOCKED");
+}
+
+TEST(ModeCommandGoals, StateSeqAdvancesOnEveryChangeOnly) {
+  ModeManager m;
+  const auto s0 = m.state();
+  m.update(PlatformObservation{}, 5);
+  EXPECT_EQ(m.state(), s0);
+  m.set_coil_health(0xFE, 10);
+  EXPECT_GT(m.state().seq, s0.seq);
+  EXPECT_EQ(m.state().coil_health_mask, 0xFE);
+  EXPECT_EQ(m.state().stamp_ns, 10u);
+}

@@ -1,0 +1,123 @@
+// Invalid commands are REJECTED with a reason and change nothing: unknown
+// ids and values, duplicates (within the bounded window), bad timeouts,
+// commands while another executes. Bad configuration is refused up front.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mvip/health/mode_manager.hpp"
+
+using namespace mvip;
+using namespace mvip::health;
+using msg::AckStage;
+using msg::Mode;
+
+namespace {
+
+msg::ModeCommand command(std::uint64_t id, Mode m, double timeout_s = 0.0) {
+  return msg::ModeCommand{id, m, "ground", 0, timeout_s};
+}
+
+// Expects exactly one REJECTED ack whose reason contains `why`, and no state change.
+void expect_rejected(ModeManager& m, const msg::ModeCommand& c, const std::string& why) {
+  const msg::ModeState before = m.state();
+  const auto acks = m.handle(c, 1000);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].stage, AckStage::kRejected);
+  EXPECT_EQ(acks[0].command_id, c.command_id);
+  EXPECT_NE(acks[0].reason.find(why), std::string::npos) << acks[0].reason;
+  EXPECT_EQ(m.state(), before);
+}
+
+}  // namespace
+
+TEST(ModeCommandValidation, UnknownModeValueIsRejectedNamingTheValue) {
+  ModeManager m;
+  expect_rejected(m, command(1, static_cast<Mode>(42)), "unknown mode value 42");
+}
+
+TEST(ModeCommandValidation, ManagerOnlyModesAreNotCommands) {
+  ModeManager m;
+  expect_rejected(m, command(1, Mode::kLocking), "LOCKING is entered by the mode manager");
+  expect_rejected(m, command(2, Mode::kEmergencyLocked), "EMERGENCY_LOCKED is entered by the mode manager");
+}
+
+TEST(ModeCommandValidation, CommandIdZeroIsReserved) {
+  ModeManager m;
+  expect_rejected(m, command(0, Mode::kLevitate), "command id 0 is reserved");
+}
+
+TEST(ModeCommandValidation, DuplicateIdIsRejectedEvenAfterTheFirstFinished) {
+  ModeManager m;
+  ASSERT_EQ(m.handle(command(7, Mode::kLocked), 0).back().stage, AckStage::kCompleted);
+  expect_rejected(m, command(7, Mode::kLocked), "duplicate command id 7");
+  expect_rejected(m, command(7, Mode::kLevitate), "duplicate command id 7");
+}
+
+TEST(ModeCommandValidation, RejectedIdCannotBeReusedEither) {
+  ModeManager m;
+  expect_rejected(m, command(8, Mode::kIsolate), "not allowed from LOCKED");
+  expect_rejected(m, command(8, Mode::kLevitate), "duplicate command id 8");
+}
+
+TEST(ModeCommandValidation, IdWindowForgetsTheOldestIdOnly) {
+  ModeManagerConfig cfg;
+  cfg.command_id_window = 3;
+  ModeManager m(cfg);
+  for (std::uint64_t id = 1; id <= 4; ++id) m.handle(command(id, Mode::kLocked), 0);  // id 1 falls out
+  expect_rejected(m, command(2, Mode::kLocked), "duplicate command id 2");
+  expect_rejected(m, command(4, Mode::kLocked), "duplicate command id 4");
+  EXPECT_EQ(m.handle(command(1, Mode::kLocked), 0).back().stage, AckStage::kCompleted);
+}
+
+TEST(ModeCommandValidation, NegativeNonFiniteOrAbsurdTimeoutsAreRejected) {
+  ModeManager m;
+  std::uint64_t id = 1;
+  for (double t : {-1.0, -1e-9, std::nan(""), std::numeric_limits<double>::infinity(), 600.001, 1e12}) {
+    expect_rejected(m, command(id++, Mode::kLevitate, t), "timeout_s");
+  }
+  EXPECT_EQ(m.handle(command(id, Mode::kLevitate, 600.0), 0).back().stage, AckStage::kExecuting);
+}
+
+TEST(ModeCommandValidation, CommandWhileAnotherExecutesIsRejectedNamingIt) {
+  ModeManager m;
+  m.handle(command(1, Mode::kLevitate), 0);
+  expect_rejected(m, command(2, Mode::kIsolate), "busy: command 1 (LEVITATE) is executing");
+  expect_rejected(m, command(3, Mode::kCalibrate), "only LOCK preempts it");
+  expect_rejected(m, command(4, Mode::kLevitate), "accepts: LOCK");
+  EXPECT_EQ(m.state().active_command_id, 1u);
+}
+
+TEST(ModeCommandValidation, AckStringsStayWithinTheirIdlBounds) {
+  ModeManager m;
+  msg::ModeCommand c = command(1, Mode::kCalibrate);
+  c.issuer = std::string(100, 'g');
+  const auto acks = m.handle(c, 0);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].issuer.size(), msg::kIssuerMax);
+  EXPECT_LE(acks[0].reason.size(), msg::kReasonMax);
+}
+
+TEST(ModeManagerConfigCheck, BadConfigurationThrowsNamingTheField) {
+  auto expect_throw_naming = [](ModeManagerConfig c, const std::string& field) {
+    try {
+      ModeManager m(c);
+      ADD_FAILURE() << "accepted a bad " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  ModeManagerConfig c;
+  c.timeouts.lock_s = 0.0;
+  expect_throw_naming(c, "timeouts.lock_s");
+  c = {};
+  c.timeouts.calibrate_s = 700.0;
+  expect_throw_naming(c, "timeouts.calibrate_s");
+  c = {};
+  c.settled.position_m = -1.0;
+  expect_throw_naming(c, "settled.position_m");
+  c = {};
+  c.command_id_window = 0;
+  expect_throw_naming(c, "command_id_window");
+}

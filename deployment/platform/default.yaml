@@ -46,17 +46,16 @@ limits:
 
 control:
   loop_rate_hz: 2000.0
-  # tuned values: see docs/algorithms/control.md
-  # PLACEHOLDER gains until the tuned set lands: a PD with crossover w = 2*pi*0.6 rad/s,
-  # kp = M w^2, kd = 2 * 0.5 * M w (M = mass, or the inertia diagonal for rotations),
-  # ki = kp w / 10, derivative pole 6 Hz, acceleration compensation off (ka = 0).
+  # Tuned for the default platform (8 kg, 2 kHz): crossover 0.6 Hz, phase margin
+  # 35 deg, closed-loop cut-off 1.08 Hz, -43 dB/decade from 1 to 10 Hz in ISOLATE.
+  # How: docs/algorithms/control.md; check: ./mvip analyze loop --axis x
   axes:
-    x:  {kp: 113.697843, ki: 42.863077, kd: 30.159289, d_filter_hz: 6.0, ka: 0.0, wa_center_hz: 10.0, wa_xi: 1.0, integrator_limit: 2.0}
-    y:  {kp: 113.697843, ki: 42.863077, kd: 30.159289, d_filter_hz: 6.0, ka: 0.0, wa_center_hz: 10.0, wa_xi: 1.0, integrator_limit: 2.0}
-    z:  {kp: 113.697843, ki: 42.863077, kd: 30.159289, d_filter_hz: 6.0, ka: 0.0, wa_center_hz: 10.0, wa_xi: 1.0, integrator_limit: 2.0}
-    rx: {kp: 0.852734, ki: 0.321473, kd: 0.226195, d_filter_hz: 6.0, ka: 0.0, wa_center_hz: 10.0, wa_xi: 1.0, integrator_limit: 0.2}
-    ry: {kp: 0.881158, ki: 0.332189, kd: 0.233734, d_filter_hz: 6.0, ka: 0.0, wa_center_hz: 10.0, wa_xi: 1.0, integrator_limit: 0.2}
-    rz: {kp: 1.20804, ki: 0.45542, kd: 0.320442, d_filter_hz: 6.0, ka: 0.0, wa_center_hz: 10.0, wa_xi: 1.0, integrator_limit: 0.2}
+    x:  {kp: 53.42, ki: 40.28, kd: 26, d_filter_hz: 1.365, ka: 4, wa_center_hz: 20, wa_xi: 2, integrator_limit: 5}
+    y:  {kp: 53.42, ki: 40.28, kd: 26, d_filter_hz: 1.365, ka: 4, wa_center_hz: 20, wa_xi: 2, integrator_limit: 5}
+    z:  {kp: 53.42, ki: 40.28, kd: 26, d_filter_hz: 1.365, ka: 4, wa_center_hz: 20, wa_xi: 2, integrator_limit: 5}
+    rx: {kp: 0.40065, ki: 0.3021, kd: 0.195, d_filter_hz: 1.365, ka: 0.03, wa_center_hz: 20, wa_xi: 2, integrator_limit: 0.5}
+    ry: {kp: 0.414005, ki: 0.31217, kd: 0.2015, d_filter_hz: 1.365, ka: 0.031, wa_center_hz: 20, wa_xi: 2, integrator_limit: 0.5}
+    rz: {kp: 0.5675875, ki: 0.427975, kd: 0.27625, d_filter_hz: 1.365, ka: 0.0425, wa_center_hz: 20, wa_xi: 2, integrator_limit: 0.5}
 
 # The sensors as they are on the hardware (plant's sensor model).
 sensors:

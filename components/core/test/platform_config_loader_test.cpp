@@ -1,4 +1,5 @@
 #include "mvip/core/platform_config_loader.hpp"
+#include "mvip/core/platform_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -93,15 +94,22 @@ TEST_F(PlatformConfigLoader, DefaultFileShipsTheCalibratedActuatorFit) {
   }
 }
 
-TEST_F(PlatformConfigLoader, DefaultFileShipsTheCableModelAndPlaceholderPdGains) {
+TEST_F(PlatformConfigLoader, DefaultFileShipsTheCableModelAndTheTunedGains) {
   const PlatformConfig c = load_platform_config(kDefaultFile);
   EXPECT_EQ(c.cable.stiffness, (Vec6() << 20, 20, 20, 0.2, 0.2, 0.2).finished());
   EXPECT_EQ(c.cable.damping, (Vec6() << 0.5, 0.5, 0.5, 0.005, 0.005, 0.005).finished());
-  const double w = 2.0 * 3.14159265358979 * 0.6;
-  for (int a = 0; a < kDof; ++a) {
-    const double m = a < 3 ? c.mass_kg : c.inertia_kgm2(a - 3, a - 3);
-    EXPECT_NEAR(c.control.axes[a].kp, m * w * w, 1e-5 * m * w * w) << kAxisNames[a];
-    EXPECT_NEAR(c.control.axes[a].kd, m * w, 1e-5 * m * w) << kAxisNames[a];
+  const ControlConfig tuned = default_tuned_control();
+  for (std::size_t a = 0; a < kDof; ++a) {
+    const AxisGains& g = c.control.axes[a];
+    const AxisGains& t = tuned.axes[a];
+    EXPECT_EQ(g.kp, t.kp) << kAxisNames[a];
+    EXPECT_EQ(g.ki, t.ki) << kAxisNames[a];
+    EXPECT_EQ(g.kd, t.kd) << kAxisNames[a];
+    EXPECT_EQ(g.d_filter_hz, t.d_filter_hz) << kAxisNames[a];
+    EXPECT_EQ(g.ka, t.ka) << kAxisNames[a];
+    EXPECT_EQ(g.wa_center_hz, t.wa_center_hz) << kAxisNames[a];
+    EXPECT_EQ(g.wa_xi, t.wa_xi) << kAxisNames[a];
+    EXPECT_EQ(g.integrator_limit, t.integrator_limit) << kAxisNames[a];
   }
 }
 
@@ -127,8 +135,8 @@ TEST_F(PlatformConfigLoader, ToYamlRoundTripsExactly) {
 }
 
 TEST_F(PlatformConfigLoader, UnknownKeyIsRejectedWithPathAndLine) {
-  const auto bad = replace_once(text_, "ki: 42.863077, kd: 30.159289, d_filter_hz: 6.0",
-                                "ki: 42.863077, kd: 30.159289, kdd: 1.0, d_filter_hz: 6.0");
+  const auto bad = replace_once(text_, "ki: 40.28, kd: 26, d_filter_hz: 1.365",
+                                "ki: 40.28, kd: 26, kdd: 1.0, d_filter_hz: 1.365");
   const auto e = expect_rejected(bad);
   EXPECT_EQ(e.key_path(), "control.axes.x.kdd");
   EXPECT_EQ(e.line(), line_containing(bad, "kdd"));
@@ -218,20 +226,20 @@ TEST_F(PlatformConfigLoader, IndefiniteInertiaIsRejected) {
 }
 
 TEST_F(PlatformConfigLoader, AccelerationGainNotBelowMassIsRejected) {
-  const auto e = expect_rejected(replace_once(text_, "kd: 30.159289, d_filter_hz: 6.0, ka: 0.0",
-                                              "kd: 30.159289, d_filter_hz: 6.0, ka: 8.0"));
+  const auto e = expect_rejected(replace_once(text_, "kd: 26, d_filter_hz: 1.365, ka: 4,",
+                                              "kd: 26, d_filter_hz: 1.365, ka: 8,"));
   EXPECT_EQ(e.key_path(), "control.axes.x.ka");
 }
 
 TEST_F(PlatformConfigLoader, AccelerationGainNotBelowInertiaIsRejected) {
-  const auto e = expect_rejected(replace_once(text_, "kd: 0.320442, d_filter_hz: 6.0, ka: 0.0",
-                                              "kd: 0.320442, d_filter_hz: 6.0, ka: 0.1"));
+  const auto e = expect_rejected(replace_once(text_, "kd: 0.27625, d_filter_hz: 1.365, ka: 0.0425,",
+                                              "kd: 0.27625, d_filter_hz: 1.365, ka: 0.1,"));
   EXPECT_EQ(e.key_path(), "control.axes.rz.ka");
 }
 
 TEST_F(PlatformConfigLoader, DerivativePoleAboveNyquistIsRejected) {
-  const auto e = expect_rejected(replace_once(text_, "kd: 30.159289, d_filter_hz: 6.0",
-                                              "kd: 30.159289, d_filter_hz: 1500.0"));
+  const auto e = expect_rejected(replace_once(text_, "kd: 26, d_filter_hz: 1.365",
+                                              "kd: 26, d_filter_hz: 1500.0"));
   EXPECT_EQ(e.key_path(), "control.axes.x.d_filter_hz");
 }
 

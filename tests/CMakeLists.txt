@@ -1,1 +1,3 @@
-
+# Tests that span components or processes (unit tests live next to their
+# component, in components/*/test).
+add_subdirectory(interop)

@@ -98,18 +98,19 @@ TEST_F(PlatformConfigLoader, DefaultFileShipsTheCableModelAndTheTunedGains) {
   const PlatformConfig c = load_platform_config(kDefaultFile);
   EXPECT_EQ(c.cable.stiffness, (Vec6() << 20, 20, 20, 0.2, 0.2, 0.2).finished());
   EXPECT_EQ(c.cable.damping, (Vec6() << 0.5, 0.5, 0.5, 0.005, 0.005, 0.005).finished());
+  // The file carries the tuned values rounded to 10 significant digits.
   const ControlConfig tuned = default_tuned_control();
   for (std::size_t a = 0; a < kDof; ++a) {
     const AxisGains& g = c.control.axes[a];
     const AxisGains& t = tuned.axes[a];
-    EXPECT_EQ(g.kp, t.kp) << kAxisNames[a];
-    EXPECT_EQ(g.ki, t.ki) << kAxisNames[a];
-    EXPECT_EQ(g.kd, t.kd) << kAxisNames[a];
-    EXPECT_EQ(g.d_filter_hz, t.d_filter_hz) << kAxisNames[a];
-    EXPECT_EQ(g.ka, t.ka) << kAxisNames[a];
-    EXPECT_EQ(g.wa_center_hz, t.wa_center_hz) << kAxisNames[a];
-    EXPECT_EQ(g.wa_xi, t.wa_xi) << kAxisNames[a];
-    EXPECT_EQ(g.integrator_limit, t.integrator_limit) << kAxisNames[a];
+    expect_near_rel(g.kp, t.kp);
+    expect_near_rel(g.ki, t.ki);
+    expect_near_rel(g.kd, t.kd);
+    expect_near_rel(g.d_filter_hz, t.d_filter_hz);
+    expect_near_rel(g.ka, t.ka);
+    expect_near_rel(g.wa_center_hz, t.wa_center_hz);
+    expect_near_rel(g.wa_xi, t.wa_xi);
+    expect_near_rel(g.integrator_limit, t.integrator_limit);
   }
 }
 

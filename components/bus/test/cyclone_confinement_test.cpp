@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "cyclone_test_support.hpp"
+#include "bus_test_support.hpp"
 
-namespace mvip::bus::cyclonetest {
+namespace mvip::bus::bustest {
 namespace {
 
 // A complete confined configuration with pieces that each test replaces.
@@ -159,4 +159,4 @@ TEST(CycloneConfinement, DifferentConfigForAnExistingDomainIsRefused) {
 }
 
 }  // namespace
-}  // namespace mvip::bus::cyclonetest
+}  // namespace mvip::bus::bustest

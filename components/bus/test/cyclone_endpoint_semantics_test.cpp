@@ -6,9 +6,9 @@
 #include <map>
 #include <thread>
 
-#include "cyclone_test_support.hpp"
+#include "bus_test_support.hpp"
 
-namespace mvip::bus::cyclonetest {
+namespace mvip::bus::bustest {
 namespace {
 
 template <class Fn>
@@ -179,4 +179,4 @@ TEST(CycloneParticipant, PartitionsSeparateEndpoints) {
 }
 
 }  // namespace
-}  // namespace mvip::bus::cyclonetest
+}  // namespace mvip::bus::bustest

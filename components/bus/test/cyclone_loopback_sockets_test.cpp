@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include "cyclone_test_support.hpp"
+#include "bus_test_support.hpp"
 
-namespace mvip::bus::cyclonetest {
+namespace mvip::bus::bustest {
 namespace {
 
 std::set<std::string> socket_inodes_of_this_process() {
@@ -68,4 +68,4 @@ TEST(CycloneLoopback, EveryUdpSocketIsOnLoopbackOrWildcardAndNoneIsIpv6) {
 }
 
 }  // namespace
-}  // namespace mvip::bus::cyclonetest
+}  // namespace mvip::bus::bustest

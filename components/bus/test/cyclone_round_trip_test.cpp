@@ -4,9 +4,9 @@
 // dropped, swapped or truncated by the conversion fails the comparison.
 #include <numeric>
 
-#include "cyclone_test_support.hpp"
+#include "bus_test_support.hpp"
 
-namespace mvip::bus::cyclonetest {
+namespace mvip::bus::bustest {
 namespace {
 
 template <class V>
@@ -120,4 +120,4 @@ TEST(CycloneRoundTrip, TopicWithWrongTypeNameIsRefused) {
 }
 
 }  // namespace
-}  // namespace mvip::bus::cyclonetest
+}  // namespace mvip::bus::bustest

@@ -10,12 +10,12 @@
 #include <set>
 #include <sstream>
 
-#include "fastdds_test_support.hpp"
+#include "bus_test_support.hpp"
 
 namespace mvip::bus {
 namespace {
 
-using namespace fasttest;
+using namespace bustest;
 namespace fs = std::filesystem;
 
 // Fast DDS keeps every loaded profile for the life of the process, so each

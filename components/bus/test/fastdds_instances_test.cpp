@@ -2,13 +2,13 @@
 // components rely on besides plain delivery.
 #include <map>
 
-#include "fastdds_test_support.hpp"
+#include "bus_test_support.hpp"
 #include "mvip/bus/detail/wire_copy.hpp"
 
 namespace mvip::bus {
 namespace {
 
-using namespace fasttest;
+using namespace bustest;
 
 msg::HealthStatus health(const std::string& component, std::uint64_t heartbeat) {
   msg::HealthStatus h;

@@ -5,12 +5,12 @@
 #include <numeric>
 #include <tuple>
 
-#include "fastdds_test_support.hpp"
+#include "bus_test_support.hpp"
 
 namespace mvip::bus {
 namespace {
 
-using namespace fasttest;
+using namespace bustest;
 
 msg::LoopStatistics loop_stats(double base) {
   return {7001, 17, base + 0.25, base + 1.5, base + 2.75, base + 3.125};

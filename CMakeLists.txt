@@ -60,6 +60,28 @@ function(mvip_add_benchmark)
   target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
+# mvip_add_component(NAME name [LIBS lib...] [TEST_LIBS lib...])
+# The layout every component folder follows: src/*.cpp except main.cpp form
+# mvip_<name>_logic (the DDS-free logic and the Node that wires it to the
+# bus), src/main.cpp the executable mvip-<name>, test/*_test.cpp its unit tests.
+function(mvip_add_component)
+  cmake_parse_arguments(C "" "NAME" "LIBS;TEST_LIBS" ${ARGN})
+  set(lib mvip_${C_NAME}_logic)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/main\\.cpp$")
+  add_library(${lib} STATIC ${sources})
+  target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${lib} PUBLIC mvip_runtime mvip_core ${C_LIBS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+    add_executable(mvip-${C_NAME} src/main.cpp)
+    target_link_libraries(mvip-${C_NAME} PRIVATE ${lib})
+  endif()
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
+  if(tests)
+    mvip_add_test(NAME mvip_${C_NAME}_tests SOURCES ${tests} LIBS ${lib} ${C_TEST_LIBS} LABELS unit TIMEOUT 60)
+  endif()
+endfunction()
+
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(ground)

@@ -8,6 +8,7 @@
 
 #include "mvip/allocation/allocation_node.hpp"
 #include "mvip/runtime/clock.hpp"
+#include "mvip/runtime/test_participant.hpp"
 #include "stage_fixture.hpp"
 
 namespace mvip::allocation {
@@ -16,14 +17,7 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(AllocationNodeOnBus, PublishesTheCurrentsOfACommand) {
-  auto config = bus::default_participant_config("allocation_bus_test", "fast");
-  config.domain_id = 12;
-  std::unique_ptr<bus::Participant> participant;
-  try {
-    participant = bus::create_participant(config);
-  } catch (const bus::BusError& e) {
-    GTEST_SKIP() << "no Fast DDS participant: " << e.what();
-  }
+  auto participant = runtime::make_test_participant("allocation_bus_test", 12);
   const auto platform = test::shipped_platform();
   AllocationNode node(runtime::NodeContext{*participant, platform, "allocation_bus_test"});
   auto modes = participant->create_writer(bus::topics::kModeState);

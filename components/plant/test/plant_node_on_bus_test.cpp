@@ -1,13 +1,13 @@
 // PlantNode on a real Fast DDS participant in this process (domain 14), in
 // lock-step: the test plays allocation, answering each frame with currents
 // for its seq, and the plant advances one frame per answer.
-// Skipped when the backend cannot create a participant here.
 #include <gtest/gtest.h>
 
 #include <chrono>
 
 #include "mvip/plant/plant_node.hpp"
 #include "mvip/runtime/clock.hpp"
+#include "mvip/runtime/test_participant.hpp"
 
 namespace mvip::plant {
 namespace {
@@ -15,14 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(PlantNodeOnBus, LockstepAdvancesOneFramePerAnswer) {
-  auto config = bus::default_participant_config("plant_bus_test", "fast");
-  config.domain_id = 14;
-  std::unique_ptr<bus::Participant> participant;
-  try {
-    participant = bus::create_participant(config);
-  } catch (const bus::BusError& e) {
-    GTEST_SKIP() << "no Fast DDS participant: " << e.what();
-  }
+  auto participant = runtime::make_test_participant("plant_bus_test", 14);
   const core::PlatformConfig platform;
   auto frames = participant->create_reader(bus::topics::kSensorFrame);
   auto currents = participant->create_writer(bus::topics::kCoilCurrents);

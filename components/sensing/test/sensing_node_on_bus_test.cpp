@@ -1,12 +1,12 @@
 // SensingNode on a real Fast DDS participant in this process (domain 12):
 // a frame written on mvip/sensor_frame comes back on mvip/state_estimate.
-// Skipped when the backend cannot create a participant here.
 #include <gtest/gtest.h>
 
 #include <chrono>
 
 #include "frames.hpp"
 #include "mvip/runtime/clock.hpp"
+#include "mvip/runtime/test_participant.hpp"
 #include "mvip/sensing/sensing_node.hpp"
 
 namespace mvip::sensing {
@@ -15,14 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(SensingNodeOnBus, PublishesTheEstimateOfAFrame) {
-  auto config = bus::default_participant_config("sensing_bus_test", "fast");
-  config.domain_id = 12;
-  std::unique_ptr<bus::Participant> participant;
-  try {
-    participant = bus::create_participant(config);
-  } catch (const bus::BusError& e) {
-    GTEST_SKIP() << "no Fast DDS participant: " << e.what();
-  }
+  auto participant = runtime::make_test_participant("sensing_bus_test", 12);
   const core::PlatformConfig platform;
   SensingNode node(runtime::NodeContext{*participant, platform, "sensing_bus_test"});
   auto frames = participant->create_writer(bus::topics::kSensorFrame);

@@ -1,0 +1,57 @@
+// The control component on the bus: mvip/state_estimate -> ControlLaw ->
+// mvip/wrench_command (+ mvip/platform_telemetry at 50 Hz). Commands are
+// computed and written on the middleware's thread in the estimate reader's
+// on_data_available callback (lowest latency); mode state, calibration
+// results and coil currents are applied in their own callbacks; health is
+// published from housekeeping() on the main thread. A mutex guards the law.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "mvip/control/control_law.hpp"
+#include "mvip/runtime/health_reporter.hpp"
+#include "mvip/runtime/loop_statistics.hpp"
+#include "mvip/runtime/node.hpp"
+
+namespace mvip::control {
+
+class ControlNode : public runtime::Node {
+ public:
+  ControlNode(const runtime::NodeContext& context, const ControlLawConfig& config = {});
+
+  const std::string& name() const override { return name_; }
+  void housekeeping(std::uint64_t now_ns) override;
+  void stop(std::uint64_t now_ns) override;
+
+  // The callback bodies (public for hosts that poll instead).
+  void process_pending_estimates();
+  void process_pending_mode_states();
+  void process_pending_calibrations();
+  void process_pending_currents();
+
+ private:
+  std::string name_;
+  std::mutex mutex_;
+  ControlLaw law_;
+  runtime::LoopStatisticsTracker loop_;
+  msg::LoopStatistics loop_snapshot_;  // refreshed by housekeeping()
+  std::vector<msg::StateEstimate> estimates_;
+  std::vector<msg::ModeState> mode_states_;
+  std::vector<msg::CalibrationResult> calibrations_;
+  std::vector<msg::CoilCurrents> currents_;
+  msg::WrenchCommand command_;
+  msg::PlatformTelemetry telemetry_;
+  std::unique_ptr<bus::Writer<msg::WrenchCommand>> command_writer_;
+  std::unique_ptr<bus::Writer<msg::PlatformTelemetry>> telemetry_writer_;
+  runtime::HealthReporter health_;
+  // Readers last: destroyed first, so no callback outlives the members it uses.
+  std::unique_ptr<bus::Reader<msg::ModeState>> mode_reader_;
+  std::unique_ptr<bus::Reader<msg::CalibrationResult>> calibration_reader_;
+  std::unique_ptr<bus::Reader<msg::CoilCurrents>> currents_reader_;
+  std::unique_ptr<bus::Reader<msg::StateEstimate>> estimate_reader_;
+};
+
+}  // namespace mvip::control

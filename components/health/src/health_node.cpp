@@ -1,0 +1,269 @@
+#include "health_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "mvip/bus/topics.hpp"
+#include "mvip/health/mode_rules.hpp"
+#include "mvip/runtime/clock.hpp"
+
+namespace mvip::health {
+
+using msg::Mode;
+
+// ---------------------------------------------------------------- DDS-free parts
+
+PlantReport parse_plant_report(const std::string& detail) {
+  PlantReport r;
+  std::string text = detail;
+  for (char& c : text) {
+    if (c == ',' || c == ';') c = ' ';
+  }
+  std::istringstream words(text);
+  std::string w;
+  while (words >> w) {
+    if (w == "clamps=engaged" || w == "locked") r.clamps_engaged = true;
+    if (w == "clamps=open" || w == "free") r.clamps_engaged = false;
+    if (w == "lift=1") r.lifted_off = true;
+    if (w == "lift=0") r.lifted_off = false;
+    if (w == "coils=off") r.coils_off = true;
+    if (w == "coils=on") r.coils_off = false;
+  }
+  return r;
+}
+
+PlantReport select_plant_report(const std::vector<std::string>& reporters,
+                                const std::map<std::string, msg::HealthStatus>& latest) {
+  for (const auto& name : reporters) {
+    const auto it = latest.find(name);
+    if (it == latest.end() || it->second.state == msg::ComponentState::kStarting) continue;
+    const auto r = parse_plant_report(it->second.detail);
+    if (r.clamps_engaged || r.coils_off || r.lifted_off) return r;
+  }
+  return {};
+}
+
+void CalibrationRunTracker::on_mode(Mode mode, std::uint64_t now_ns) {
+  if (mode == Mode::kCalibrate && mode_ != Mode::kCalibrate) {
+    progress_ = CalibrationProgress::kRunning;
+    run_start_ns_ = now_ns;
+    detail_.clear();
+  } else if (mode != Mode::kCalibrate) {
+    progress_ = CalibrationProgress::kIdle;
+  }
+  mode_ = mode;
+}
+
+void CalibrationRunTracker::on_result(const msg::CalibrationResult& result) {
+  if (progress_ != CalibrationProgress::kRunning || result.stamp_ns < run_start_ns_) return;
+  if (result.converged) {
+    progress_ = CalibrationProgress::kConverged;
+    return;
+  }
+  progress_ = CalibrationProgress::kAborted;
+  std::ostringstream why;
+  why << "run " << result.run_id << " ended without converging (convergence " << result.convergence << ")";
+  detail_ = why.str();
+}
+
+namespace {
+
+bool valid_estimate(const msg::StateEstimate& e) {
+  constexpr std::uint16_t kPsdBits = 0x003F;  // as sensing's StateEstimate.valid_mask
+  return (e.valid_mask & kPsdBits) == kPsdBits && e.pose.allFinite() && e.velocity.allFinite();
+}
+
+bool is_clamped_mode(Mode m) { return m == Mode::kLocked || m == Mode::kEmergencyLocked; }
+
+}  // namespace
+
+PlatformObservation build_observation(const ObservationInputs& in, const FdirAssessment& fdir) {
+  PlatformObservation o;
+  if (in.estimate && valid_estimate(*in.estimate)) {
+    o.estimate_valid = true;
+    o.pose = in.estimate->pose;
+    o.velocity = in.estimate->velocity;
+  }
+  o.clamped = in.plant.clamps_engaged.value_or(is_clamped_mode(in.mode));
+  o.coils_off = in.plant.coils_off.value_or(!in.currents || in.currents->current.isZero(0.0));
+  o.lifted_off = !o.clamped && is_floating(in.mode) && o.estimate_valid && in.plant.lifted_off.value_or(true);
+  o.compensation_active = in.wrench && in.wrench->mode == Mode::kIsolate;
+  o.calibration = in.calibration;
+  o.calibration_detail = in.calibration_detail;
+  o.controllable = fdir.controllable;
+  o.fault_active = fdir.emergency_lock_reason.has_value();
+  o.fault_reason = fdir.emergency_lock_reason.value_or("");
+  return o;
+}
+
+CommandIntake::Outcome CommandIntake::handle(ModeManager& manager, const msg::ModeCommand& cmd,
+                                             std::uint64_t now_ns) {
+  const bool duplicate = cmd.command_id != 0 && seen_.contains(cmd.command_id);
+  seen_.remember(cmd.command_id);
+  Outcome out;
+  out.acks = manager.handle(cmd, now_ns);
+  if (!duplicate) return out;
+  msg::Event e;
+  e.stamp_ns = now_ns;
+  e.severity = msg::Severity::kWarning;
+  e.code = kDuplicateCommandEvent;
+  std::ostringstream text;
+  text << "duplicate command id " << cmd.command_id << " from '" << cmd.issuer << "' ("
+       << command_name(cmd.requested_mode) << ") rejected; the acks of the first command " << cmd.command_id
+       << " stand";
+  e.text = text.str().substr(0, msg::kEventTextMax);
+  out.event = e;
+  out.acks.clear();
+  return out;
+}
+
+// ---------------------------------------------------------------- the node
+
+namespace {
+
+std::uint64_t seconds_ns(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e9)); }
+
+bool listed(const std::vector<std::string>& names, const std::string& name) {
+  for (const auto& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& options)
+    : name_(ctx.instance_name),
+      options_(options),
+      manager_(options.mode_manager, runtime::monotonic_ns()),
+      monitor_(ctx.platform, options.fault_monitor, runtime::monotonic_ns() + seconds_ns(options.startup_grace_s)),
+      intake_(options.mode_manager.command_id_window),
+      ack_writer_(ctx.participant.create_writer(bus::topics::kCommandAck)),
+      mode_writer_(ctx.participant.create_writer(bus::topics::kModeState)),
+      event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
+      health_(ctx.participant, ctx.instance_name),
+      command_reader_(ctx.participant.create_reader(bus::topics::kModeCommand)),
+      health_reader_(ctx.participant.create_reader(bus::topics::kHealthStatus)),
+      estimate_reader_(ctx.participant.create_reader(bus::topics::kStateEstimate)),
+      wrench_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommand)),
+      currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrents)),
+      calibration_reader_(ctx.participant.create_reader(bus::topics::kCalibrationResult)) {
+  if (!(options.startup_grace_s >= 0.0) || !(options.mode_state_period_s > 0.0)) {
+    throw std::invalid_argument("HealthOptions: startup_grace_s must be >= 0 and mode_state_period_s > 0");
+  }
+}
+
+void HealthNode::take_health(std::uint64_t now_ns) {
+  std::vector<bus::Sample<msg::HealthStatus>> samples;
+  health_reader_->take(samples);
+  for (const auto& s : samples) {
+    if (s.info.valid_data) {
+      monitor_.on_health(s.data, now_ns);
+      if (listed(options_.fault_monitor.coil_reporters, s.data.component_name)) {
+        reporters_[s.data.component_name] = s.data;
+      }
+    } else if (s.info.no_writers || s.info.disposed) {
+      spdlog::warn("{}: {} lost its writer", name_, s.data.component_name);
+      monitor_.on_liveliness_lost(s.data.component_name, now_ns);
+    }
+  }
+  const int alive = health_reader_->status().alive_writers;
+  // Informational only: FDIR acts on the per-instance no_writers samples above.
+  if (alive != alive_health_writers_) spdlog::debug("{}: health writers alive {} -> {}", name_, alive_health_writers_, alive);
+  alive_health_writers_ = alive;
+}
+
+void HealthNode::take_loop_streams(std::uint64_t now_ns) {
+  std::vector<msg::StateEstimate> estimates;
+  estimate_reader_->take_data(estimates);
+  for (const auto& e : estimates) monitor_.on_state_estimate(e, now_ns);
+  if (!estimates.empty()) inputs_.estimate = estimates.back();
+
+  std::vector<msg::WrenchCommand> wrenches;
+  wrench_reader_->take_data(wrenches);
+  for (const auto& w : wrenches) monitor_.on_wrench_command(w, now_ns);
+  if (!wrenches.empty()) inputs_.wrench = wrenches.back();
+
+  std::vector<msg::CoilCurrents> currents;
+  currents_reader_->take_data(currents);
+  for (const auto& c : currents) monitor_.on_coil_currents(c, now_ns);
+  if (!currents.empty()) inputs_.currents = currents.back();
+
+  std::vector<msg::CalibrationResult> results;
+  calibration_reader_->take_data(results);
+  for (const auto& r : results) calibration_.on_result(r);
+}
+
+void HealthNode::take_commands(std::uint64_t now_ns) {
+  std::vector<msg::ModeCommand> commands;
+  command_reader_->take_data(commands);
+  for (const auto& cmd : commands) {
+    auto outcome = intake_.handle(manager_, cmd, now_ns);
+    publish(outcome.acks);
+    if (outcome.event) {
+      spdlog::warn("{}: {}", name_, outcome.event->text);
+      publish(*outcome.event);
+    }
+  }
+}
+
+void HealthNode::housekeeping(std::uint64_t now_ns) {
+  take_health(now_ns);
+  take_loop_streams(now_ns);
+  auto fdir = monitor_.assess(manager_.mode(), now_ns);
+  manager_.set_coil_health(fdir.coil_health_mask, now_ns);
+  if (fdir.emergency_lock_reason) publish(manager_.order_emergency_lock(*fdir.emergency_lock_reason, now_ns));
+
+  inputs_.mode = manager_.mode();
+  inputs_.plant = select_plant_report(options_.fault_monitor.coil_reporters, reporters_);
+  inputs_.calibration = calibration_.progress();
+  inputs_.calibration_detail = calibration_.detail();
+  publish(manager_.update(build_observation(inputs_, fdir), now_ns));
+  // After the observation, so a command is judged on the freshest state.
+  take_commands(now_ns);
+  calibration_.on_mode(manager_.mode(), now_ns);
+
+  for (auto& e : fdir.events) publish(std::move(e));
+  for (auto& e : manager_.take_events()) publish(std::move(e));
+  publish_mode_state(now_ns);
+
+  health_.set_state(msg::ComponentState::kNominal, std::string("mode ") + msg::to_string(manager_.mode()));
+  health_.set_mode(manager_.mode());
+  health_.set_coil_health(fdir.coil_health_mask);
+  health_.tick(now_ns);
+}
+
+void HealthNode::publish(const std::vector<msg::CommandAck>& acks) {
+  for (const auto& a : acks) {
+    spdlog::info("{}: command {} {} {}", name_, a.command_id, msg::to_string(a.stage), a.reason);
+    ack_writer_->write(a);
+  }
+}
+
+// One Event stream per process: the logic classes number their events
+// independently, so health renumbers them all and names itself the source.
+void HealthNode::publish(msg::Event event) {
+  event.seq = ++event_seq_;
+  event.source = name_.substr(0, msg::kEventSourceMax);
+  event_writer_->write(event);
+}
+
+void HealthNode::publish_mode_state(std::uint64_t now_ns) {
+  const auto state = manager_.state();
+  const bool changed = !last_published_ || state.seq != last_published_->seq || state.mode != last_published_->mode ||
+                       state.coil_health_mask != last_published_->coil_health_mask ||
+                       state.active_command_id != last_published_->active_command_id;
+  if (!changed && now_ns - last_mode_state_ns_ < seconds_ns(options_.mode_state_period_s)) return;
+  mode_writer_->write(state);
+  last_published_ = state;
+  last_mode_state_ns_ = now_ns;
+}
+
+void HealthNode::stop(std::uint64_t now_ns) {
+  health_.set_state(msg::ComponentState::kStopping, "stopping");
+  health_.tick(now_ns);
+}
+
+}  // namespace mvip::health

@@ -3,6 +3,7 @@
 // only after an observation shows the fault cleared.
 #include <gtest/gtest.h>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
 using namespace mvip;
@@ -12,7 +13,7 @@ using msg::Mode;
 
 namespace {
 
-msg::ModeCommand command(std::uint64_t id, Mode m) { return msg::ModeCommand{id, m, "ground", 0, 0.0}; }
+using namespace mvip::health::test;
 
 PlatformObservation with_fault(const std::string& reason) {
   PlatformObservation o;

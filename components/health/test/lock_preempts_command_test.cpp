@@ -3,6 +3,7 @@
 // rather than attempt a controlled return that would hit the stator.
 #include <gtest/gtest.h>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
 using namespace mvip;
@@ -12,18 +13,8 @@ using msg::Mode;
 
 namespace {
 
-constexpr std::uint64_t kMs = 1'000'000;
+using namespace mvip::health::test;
 
-msg::ModeCommand command(std::uint64_t id, Mode m) { return msg::ModeCommand{id, m, "ground", 0, 0.0}; }
-
-PlatformObservation floating() {
-  PlatformObservation o;
-  o.estimate_valid = true;
-  o.clamped = false;
-  o.lifted_off = true;
-  o.coils_off = false;
-  return o;
-}
 
 }  // namespace
 

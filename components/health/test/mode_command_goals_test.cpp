@@ -3,6 +3,7 @@
 // CALIBRATE's run finished (back to LEVITATE), LOCK clamped with coils off.
 #include <gtest/gtest.h>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
 using namespace mvip;
@@ -12,19 +13,8 @@ using msg::Mode;
 
 namespace {
 
-constexpr std::uint64_t kMs = 1'000'000;
+using namespace mvip::health::test;
 
-msg::ModeCommand command(std::uint64_t id, Mode m) { return msg::ModeCommand{id, m, "ground", 0, 0.0}; }
-
-PlatformObservation floating(double x_m = 0.0) {
-  PlatformObservation o;
-  o.estimate_valid = true;
-  o.clamped = false;
-  o.lifted_off = true;
-  o.coils_off = false;
-  o.pose(0) = x_m;
-  return o;
-}
 
 // Feeds `o` every 100 ms over [t, t + span); returns the first ack produced.
 std::optional<msg::CommandAck> feed(ModeManager& m, const PlatformObservation& o, std::uint64_t& t,

@@ -2,6 +2,7 @@
 // and the platform falls back to the nearest safe mode.
 #include <gtest/gtest.h>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
 using namespace mvip;
@@ -11,22 +12,9 @@ using msg::Mode;
 
 namespace {
 
-constexpr std::uint64_t kMs = 1'000'000;
+using namespace mvip::health::test;
+
 constexpr std::uint64_t kS = 1'000'000'000;
-
-msg::ModeCommand command(std::uint64_t id, Mode m, double timeout_s = 0.0) {
-  return msg::ModeCommand{id, m, "ground", 0, timeout_s};
-}
-
-PlatformObservation floating(double x_m = 0.0) {
-  PlatformObservation o;
-  o.estimate_valid = true;
-  o.clamped = false;
-  o.lifted_off = true;
-  o.coils_off = false;
-  o.pose(0) = x_m;
-  return o;
-}
 
 ModeManager levitating(std::uint64_t& t) {
   ModeManager m;

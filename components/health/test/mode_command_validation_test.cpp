@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
 using namespace mvip;
@@ -15,9 +16,7 @@ using msg::Mode;
 
 namespace {
 
-msg::ModeCommand command(std::uint64_t id, Mode m, double timeout_s = 0.0) {
-  return msg::ModeCommand{id, m, "ground", 0, timeout_s};
-}
+using namespace mvip::health::test;
 
 // Expects exactly one REJECTED ack whose reason contains `why`, and no state change.
 void expect_rejected(ModeManager& m, const msg::ModeCommand& c, const std::string& why) {

@@ -3,6 +3,7 @@
 // in, and that a rejected command changes nothing.
 #include <gtest/gtest.h>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
 using namespace mvip;
@@ -12,18 +13,8 @@ using msg::Mode;
 
 namespace {
 
-constexpr std::uint64_t kMs = 1'000'000;
+using namespace mvip::health::test;
 
-msg::ModeCommand command(std::uint64_t id, Mode m) { return msg::ModeCommand{id, m, "ground", 0, 0.0}; }
-
-PlatformObservation floating_at_centre() {
-  PlatformObservation o;
-  o.estimate_valid = true;
-  o.clamped = false;
-  o.lifted_off = true;
-  o.coils_off = false;
-  return o;
-}
 
 // Brings a fresh manager into `mode` with no command executing (except in
 // CALIBRATE and LOCKING, which always carry one), at time *t.
@@ -40,10 +31,10 @@ ModeManager manager_in(Mode mode, std::uint64_t& t) {
     return m;
   }
   m.handle(command(900, Mode::kLevitate), t);
-  settle(floating_at_centre());
+  settle(floating());
   if (mode == Mode::kIsolate) {
     m.handle(command(901, Mode::kIsolate), t);
-    auto o = floating_at_centre();
+    auto o = floating();
     o.compensation_active = true;
     settle(o);
   }

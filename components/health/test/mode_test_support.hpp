@@ -1,0 +1,28 @@
+// What the mode-manager tests share: time units, a ground command, and the
+// observation of a floater that is levitating off the clamps.
+#pragma once
+
+#include <cstdint>
+
+#include "mvip/health/mode_manager.hpp"
+
+namespace mvip::health::test {
+
+inline constexpr std::uint64_t kMs = 1'000'000;
+
+inline msg::ModeCommand command(std::uint64_t id, msg::Mode m, double timeout_s = 0.0) {
+  return msg::ModeCommand{id, m, "ground", 0, timeout_s};
+}
+
+// Lifted off, coils driven, valid estimate, at x = x_m (else centred).
+inline PlatformObservation floating(double x_m = 0.0) {
+  PlatformObservation o;
+  o.estimate_valid = true;
+  o.clamped = false;
+  o.lifted_off = true;
+  o.coils_off = false;
+  o.pose(0) = x_m;
+  return o;
+}
+
+}  // namespace mvip::health::test

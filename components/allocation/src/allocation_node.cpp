@@ -52,8 +52,7 @@ void AllocationNode::housekeeping(std::uint64_t now_ns) {
 
 void AllocationNode::stop(std::uint64_t now_ns) {
   std::lock_guard lock(mutex_);
-  health_.set_state(msg::ComponentState::kStopping, "stopping");
-  health_.tick(now_ns);
+  health_.report_stopping(now_ns);
 }
 
 }  // namespace mvip::allocation

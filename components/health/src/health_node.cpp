@@ -262,8 +262,7 @@ void HealthNode::publish_mode_state(std::uint64_t now_ns) {
 }
 
 void HealthNode::stop(std::uint64_t now_ns) {
-  health_.set_state(msg::ComponentState::kStopping, "stopping");
-  health_.tick(now_ns);
+  health_.report_stopping(now_ns);
 }
 
 }  // namespace mvip::health

@@ -221,8 +221,7 @@ void PlantNode::stop(std::uint64_t now_ns) {
   currents_arrived_.notify_all();
   if (loop_thread_.joinable()) loop_thread_.join();
   housekeeping(now_ns);  // the last events and truth
-  health_.set_state(msg::ComponentState::kStopping, "stopping");
-  health_.tick(now_ns);
+  health_.report_stopping(now_ns);
 }
 
 }  // namespace mvip::plant

@@ -44,4 +44,9 @@ bool HealthReporter::tick(std::uint64_t now_ns) {
   return true;
 }
 
+void HealthReporter::report_stopping(std::uint64_t now_ns) {
+  set_state(msg::ComponentState::kStopping, "stopping");
+  tick(now_ns);
+}
+
 }  // namespace mvip::runtime

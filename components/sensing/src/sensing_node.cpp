@@ -47,8 +47,7 @@ void SensingNode::housekeeping(std::uint64_t now_ns) {
 
 void SensingNode::stop(std::uint64_t now_ns) {
   std::lock_guard lock(mutex_);
-  health_.set_state(msg::ComponentState::kStopping, "stopping");
-  health_.tick(now_ns);
+  health_.report_stopping(now_ns);
 }
 
 }  // namespace mvip::sensing

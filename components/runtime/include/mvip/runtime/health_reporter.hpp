@@ -25,6 +25,9 @@ class HealthReporter {
   // Publishes if the period elapsed or something changed; returns true if it did.
   bool tick(std::uint64_t now_ns);
 
+  // The last report of a node that is shutting down: STOPPING, sent at once.
+  void report_stopping(std::uint64_t now_ns);
+
   const msg::HealthStatus& current() const { return status_; }
 
  private:

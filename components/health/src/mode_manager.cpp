@@ -54,15 +54,17 @@ std::vector<msg::CommandAck> ModeManager::update(const PlatformObservation& obs,
 
 void ModeManager::check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>& acks) {
   const auto& o = last_obs_;
-  if (mode_ == Mode::kLocking) {
-    if (!(o.clamped && o.coils_off)) return;
+  // LOCKING holds the centre until the clamps close; LOCKED then switches
+  // the coils off, and the LOCK completes once they are.
+  if (mode_ == Mode::kLocking && o.clamped) {
     locking_deadline_ns_.reset();
     set_mode(Mode::kLocked, now_ns);
-    if (active_) acks.push_back(finish(AckStage::kCompleted, now_ns));
-    return;
   }
   if (!active_) return;
   switch (mode_) {
+    case Mode::kLocked:
+      if (o.clamped && o.coils_off) acks.push_back(finish(AckStage::kCompleted, now_ns));
+      break;
     case Mode::kLevitate:
       if (o.lifted_off && settle_.settled()) acks.push_back(finish(AckStage::kCompleted, now_ns));
       break;

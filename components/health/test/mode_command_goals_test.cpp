@@ -129,6 +129,7 @@ TEST(ModeCommandGoals, LockCompletesWhenClampedWithCoilsOff) {
   auto o = floating();
   o.clamped = true;  // clamps closed but coils still driven
   EXPECT_FALSE(feed(m, o, t, 500 * kMs));
+  EXPECT_EQ(m.mode(), Mode::kLocked);  // clamped: LOCKED, which switches the coils off
   o.coils_off = true;
   o.lifted_off = false;
   const auto acks = m.update(o, t);

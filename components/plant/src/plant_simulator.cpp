@@ -42,6 +42,7 @@ std::string summary(const PlantStatus& s) {
 PlantSimulator::PlantSimulator(const core::PlatformConfig& platform, const PlantSimulatorConfig& config)
     : period_s_(1.0 / platform.control.loop_rate_hz),
       watchdog_frames_(watchdog_frames(config.watchdog_timeout_s, period_s_)),
+      capture_(config.capture),
       model_(with_gravity(platform, config.gravity)),
       sensors_(with_gravity(platform, config.gravity), config.seed),
       schedule_(sorted(config.faults)),
@@ -65,6 +66,7 @@ msg::SensorFrame PlantSimulator::next_frame() {
   model_.advance(period_s_);
   ++frames_;
   check_watchdog();
+  if (capturing_ && !locked_) capture_if_centred(model_.state().relative);
   const core::PlantState truth = model_.state();
   collect_contacts();
   const core::SensorSample sample = sensors_.sample(truth);
@@ -84,7 +86,16 @@ void PlantSimulator::apply(const msg::CoilCurrents& currents) {
   if (!watchdog_tripped_) model_.set_currents(currents.current);
 }
 
+void PlantSimulator::capture_if_centred(const core::Pose& relative) {
+  const core::Vec6 p = relative.as_vector();
+  if (p.head<3>().cwiseAbs().maxCoeff() > capture_.position_m) return;
+  if (p.tail<3>().cwiseAbs().maxCoeff() > capture_.angle_rad) return;
+  engage_lock();
+}
+
 void PlantSimulator::set_mode(msg::Mode mode) {
+  capturing_ = mode == msg::Mode::kLocking;
+  if (capturing_) return;
   const bool lock_mode = mode == msg::Mode::kLocked || mode == msg::Mode::kEmergencyLocked;
   if (lock_mode) {
     if (!locked_) engage_lock();

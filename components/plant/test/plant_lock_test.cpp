@@ -1,5 +1,6 @@
 // The mechanical lock follows the mode: engaged at start and in LOCKED /
-// EMERGENCY_LOCKED, released by any floating mode; a released floater obeys
+// EMERGENCY_LOCKED, engaged in LOCKING once the floater is centred, released
+// by any floating mode; a released floater obeys
 // the physics (cable in orbit, gravity on the ground).
 #include <gtest/gtest.h>
 
@@ -65,19 +66,49 @@ TEST(PlantLock, ReleasedWithGravityFallsOntoTheLowerStopAndRaisesAContactEvent) 
   EXPECT_NE(events.front().text.find("on z (- stop)"), std::string::npos) << events.front().text;
 }
 
-TEST(PlantLock, LockingKeepsItFreeAndLockedOrEmergencyLockedEngageIt) {
+TEST(PlantLock, LockedOrEmergencyLockedEngageItWherever) {
   for (const auto lock_mode : {msg::Mode::kLocked, msg::Mode::kEmergencyLocked}) {
-    PlantSimulator sim(core::PlatformConfig{}, PlantSimulatorConfig{});
+    PlantSimulatorConfig c;
+    c.gravity = true;
+    PlantSimulator sim(core::PlatformConfig{}, c);
     sim.set_mode(msg::Mode::kIsolate);
-    run_answered(sim, 10);
-    EXPECT_FALSE(sim.status().locked);
-    sim.set_mode(msg::Mode::kLocking);  // the controlled return happens still levitated
-    run_answered(sim, 10);
-    EXPECT_FALSE(sim.status().locked);
+    run_answered(sim, frames_for(sim, 0.1));  // fallen onto the lower stop
+    ASSERT_FALSE(sim.status().locked);
     sim.set_mode(lock_mode);
     run_answered(sim, 1);
     EXPECT_TRUE(sim.status().locked);
   }
+}
+
+TEST(PlantLock, LockingClosesTheClampsOnlyInsideTheCaptureEnvelope) {
+  PlantSimulatorConfig c;
+  c.gravity = true;
+  PlantSimulator sim(core::PlatformConfig{}, c);
+  sim.set_mode(msg::Mode::kLevitate);
+  run_answered(sim, frames_for(sim, 0.1));  // 4 mm down, on the stop: far outside 0.2 mm
+  sim.set_mode(msg::Mode::kLocking);
+  run_answered(sim, frames_for(sim, 0.1));
+  EXPECT_FALSE(sim.status().locked);
+
+  PlantSimulatorConfig orbit;
+  orbit.gravity = false;
+  PlantSimulator centred(core::PlatformConfig{}, orbit);
+  centred.set_mode(msg::Mode::kLevitate);
+  run_answered(centred, 10);  // floats at the centre
+  ASSERT_FALSE(centred.status().locked);
+  centred.set_mode(msg::Mode::kLocking);
+  run_answered(centred, 1);
+  EXPECT_TRUE(centred.status().locked);
+}
+
+TEST(PlantLock, LockingNeverOpensClosedClamps) {
+  PlantSimulatorConfig c;
+  c.gravity = true;
+  PlantSimulator sim(core::PlatformConfig{}, c);  // starts locked
+  sim.set_mode(msg::Mode::kLocking);               // a LOCK command while LOCKED
+  run_answered(sim, frames_for(sim, 0.1));
+  EXPECT_TRUE(sim.status().locked);
+  EXPECT_LT(sim.status().relative.as_vector().norm(), 1e-12);
 }
 
 TEST(PlantLock, ReleaseClearsTheContactBitOfThePreviousLevitation) {

@@ -27,8 +27,17 @@ inline constexpr std::uint32_t kEventWatchdog = 400;       // critical, text sta
 inline constexpr std::uint32_t kEventContact = 510;        // error, end-stop contact
 inline constexpr std::uint32_t kEventFaultInjected = 600;  // warning, a scheduled fault became active
 
+// LOCKING: the clamps close only once the floater is inside their capture
+// envelope around the centre (closing them elsewhere would strike it); the
+// mode manager sees them closed and orders LOCKED, and the coils go off.
+struct ClampCapture {
+  double position_m = 0.2e-3;  // every translation, relative to the stator
+  double angle_rad = 2e-3;     // every rotation
+};
+
 struct PlantSimulatorConfig {
   double watchdog_timeout_s = 0.020;  // no CoilCurrents this long while levitated -> trip
+  ClampCapture capture{};
   std::string excitation = "none";    // core::make_excitation grammar
   std::optional<bool> gravity;        // overrides PlatformConfig::gravity_on when set
   std::uint64_t seed = 1;             // sensor noise
@@ -64,7 +73,8 @@ class PlantSimulator {
   // holds the coils off). Throws std::invalid_argument on non-finite currents.
   void apply(const msg::CoilCurrents& currents);
   // LOCKED / EMERGENCY_LOCKED engage the lock (and re-arm a tripped watchdog);
-  // any other mode releases it unless the watchdog tripped.
+  // LOCKING keeps it as it is and engages it once the floater is inside the
+  // capture envelope; any other mode releases it unless the watchdog tripped.
   void set_mode(msg::Mode mode);
 
   PlantStatus status() const;
@@ -77,6 +87,7 @@ class PlantSimulator {
 
  private:
   void engage_lock();
+  void capture_if_centred(const core::Pose& relative);
   void apply_due_faults();
   void check_watchdog();
   void collect_contacts();
@@ -84,6 +95,7 @@ class PlantSimulator {
 
   double period_s_;
   std::uint64_t watchdog_frames_;
+  ClampCapture capture_;
   core::PlantModel model_;
   core::SensorModel sensors_;
   std::vector<ScheduledFault> schedule_;  // sorted by time
@@ -92,6 +104,7 @@ class PlantSimulator {
   std::uint64_t frames_ = 0;
   std::uint64_t last_command_frame_ = 0;
   bool locked_ = false;  // mirrors the model's lock (cheaper than state())
+  bool capturing_ = false;  // LOCKING: close the clamps once centred
   bool watchdog_tripped_ = false;
   bool contact_since_release_ = false;
   bool sensor_fault_active_ = false;

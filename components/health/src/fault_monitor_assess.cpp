@@ -27,6 +27,7 @@ FdirAssessment FaultMonitor::assess(msg::Mode mode, std::uint64_t now_ns) {
   out.coil_health_mask = reported & static_cast<std::uint8_t>(~latched_bad_coils_);
   out.controllable = core::spans_all_wrenches(c_k_, core::CoilMask(out.coil_health_mask));
   out.lost = find_lost(mode, now_ns);
+  out.loop_idle_reason = idle_streams(now_ns);
   out.near_stroke_limit = near_stroke();
 
   std::vector<std::string> reasons;
@@ -92,6 +93,15 @@ std::vector<std::string> FaultMonitor::find_lost(msg::Mode mode, std::uint64_t n
     }
   }
   return lost;
+}
+
+std::string FaultMonitor::idle_streams(std::uint64_t now_ns) const {
+  std::string out;
+  for (const auto& s : streams_) {
+    if (s.received_ns && now_ns - std::min(now_ns, *s.received_ns) <= config_.loop_silence_ns) continue;
+    out += (out.empty() ? "" : ", ") + std::string(s.name) + (s.received_ns ? " silent" : " never heard");
+  }
+  return out;
 }
 
 bool FaultMonitor::near_stroke() const {

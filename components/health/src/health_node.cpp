@@ -92,6 +92,8 @@ PlatformObservation build_observation(const ObservationInputs& in, const FdirAss
   o.compensation_active = in.wrench && in.wrench->mode == Mode::kIsolate;
   o.calibration = in.calibration;
   o.calibration_detail = in.calibration_detail;
+  o.loop_running = fdir.loop_idle_reason.empty();
+  o.loop_idle_reason = fdir.loop_idle_reason;
   o.controllable = fdir.controllable;
   o.fault_active = fdir.emergency_lock_reason.has_value();
   o.fault_reason = fdir.emergency_lock_reason.value_or("");

@@ -72,6 +72,7 @@ std::optional<std::string> ModeManager::precondition_refusal(Mode requested) con
                                                                     : last_obs_.fault_reason);
     }
     if (!last_obs_.controllable) return "healthy coils cannot produce all six wrench directions";
+    if (!last_obs_.loop_running) return "the flight loop is not running (" + last_obs_.loop_idle_reason + ")";
   }
   if (requested == Mode::kIsolate && !settle_.settled()) {
     std::ostringstream why;

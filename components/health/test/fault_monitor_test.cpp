@@ -223,6 +223,22 @@ TEST(FaultMonitor, LoopSilenceCountsOnlyWhileFloating) {
   EXPECT_EQ(a.lost[0].rfind("allocation: coil_currents silent for", 0), 0u) << a.lost[0];
 }
 
+TEST(FaultMonitor, SaysWhichLoopStreamsAreIdleInAnyMode) {
+  FaultMonitor f(kPlatform);
+  report_all(f, 0);
+  EXPECT_EQ(f.assess(Mode::kLocked, kS).loop_idle_reason,
+            "state_estimate never heard, wrench_command never heard, coil_currents never heard");
+  f.on_state_estimate(estimate_at(core::Vec6::Zero()), kS);
+  f.on_wrench_command(msg::WrenchCommand{}, kS);
+  f.on_coil_currents(msg::CoilCurrents{}, kS);
+  EXPECT_EQ(f.assess(Mode::kLocked, kS + 50 * kMs).loop_idle_reason, "");
+  f.on_state_estimate(estimate_at(core::Vec6::Zero()), kS + 60 * kMs);
+  f.on_wrench_command(msg::WrenchCommand{}, kS + 60 * kMs);
+  const auto a = f.assess(Mode::kLocked, kS + 60 * kMs);
+  EXPECT_EQ(a.loop_idle_reason, "coil_currents silent");
+  EXPECT_FALSE(a.emergency_lock_reason) << "an idle loop while locked is no fault";
+}
+
 TEST(FaultMonitor, BadConfigurationThrowsNamingTheField) {
   FaultMonitorConfig c;
   c.stroke_fraction = 1.5;

@@ -42,6 +42,18 @@ TEST(ModeCommandValidation, ManagerOnlyModesAreNotCommands) {
   expect_rejected(m, command(2, Mode::kEmergencyLocked), "EMERGENCY_LOCKED is entered by the mode manager");
 }
 
+TEST(ModeCommandValidation, LevitateNeedsTheFlightLoopRunning) {
+  ModeManager m;
+  PlatformObservation idle;
+  idle.loop_running = false;
+  idle.loop_idle_reason = "coil_currents never heard";
+  m.update(idle, 1);
+  expect_rejected(m, command(1, Mode::kLevitate), "the flight loop is not running (coil_currents never heard)");
+  EXPECT_EQ(m.mode(), Mode::kLocked);
+  m.update(PlatformObservation{}, 2);
+  EXPECT_EQ(m.handle(command(2, Mode::kLevitate), 3).back().stage, AckStage::kExecuting);
+}
+
 TEST(ModeCommandValidation, CommandIdZeroIsReserved) {
   ModeManager m;
   expect_rejected(m, command(0, Mode::kLevitate), "command id 0 is reserved");

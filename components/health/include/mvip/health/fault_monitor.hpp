@@ -36,6 +36,9 @@ struct FdirAssessment {
   std::vector<std::string> lost;         // "control: no heartbeat for 3.2 s"
   bool near_stroke_limit = false;
   std::optional<std::string> emergency_lock_reason;  // set while any lock-worthy condition holds
+  // Empty while every 2 kHz stream was heard within loop_silence_ns, in any
+  // mode; else which is silent. LEVITATE needs a running loop to lift off.
+  std::string loop_idle_reason;
   std::vector<msg::Event> events;        // rising edges: 200 coil, 300 lost, 500 near stroke
 };
 
@@ -73,6 +76,7 @@ class FaultMonitor {
   std::uint8_t reported_coil_mask() const;
   void track_saturation(const msg::CoilCurrents& currents, std::uint64_t received_ns);
   std::vector<std::string> find_lost(msg::Mode mode, std::uint64_t now_ns);
+  std::string idle_streams(std::uint64_t now_ns) const;
   bool near_stroke() const;
   void emit(FdirAssessment& out, msg::Severity severity, std::uint32_t code, const std::string& text,
             std::uint64_t now_ns);

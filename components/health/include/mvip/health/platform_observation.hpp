@@ -30,6 +30,8 @@ struct PlatformObservation {
   std::string calibration_detail;  // why it aborted
 
   // From the FaultMonitor.
+  bool loop_running = true;        // sensing, control and allocation streams all fresh
+  std::string loop_idle_reason;    // which are not, when not
   bool controllable = true;        // the healthy coils span all six wrenches
   bool fault_active = false;       // a condition that orders an emergency lock holds
   std::string fault_reason;

@@ -33,9 +33,11 @@ void AllocationNode::process_pending_commands() {
   commands_.clear();
   command_reader_->take_data(commands_);
   for (const auto& command : commands_) {
+    if (resend_.answer_repeat(command.seq, *writer_, currents_)) continue;
     const auto outcome = stage_.allocate(command, runtime::monotonic_ns(), currents_);
     if (outcome != CommandOutcome::kAllocated && outcome != CommandOutcome::kZeroLocked) continue;
     writer_->write(currents_);
+    resend_.answered(command.seq);
     loop_.record(command.stamp_ns, runtime::monotonic_ns());
   }
 }

@@ -40,9 +40,11 @@ void ControlNode::process_pending_estimates() {
   estimates_.clear();
   estimate_reader_->take_data(estimates_);
   for (const auto& estimate : estimates_) {
+    if (resend_.answer_repeat(estimate.seq, *command_writer_, command_)) continue;
     const auto outcome = law_.step(estimate, runtime::monotonic_ns(), command_);
     if (outcome != StepOutcome::kCommanded && outcome != StepOutcome::kZeroLocked) continue;
     command_writer_->write(command_);
+    resend_.answered(estimate.seq);
     loop_.record(estimate.stamp_ns, runtime::monotonic_ns());
     // After the command, so telemetry never delays the loop's output. The
     // loop statistics are the housekeeping snapshot (<= 10 ms old): taking

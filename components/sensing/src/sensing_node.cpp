@@ -29,8 +29,10 @@ void SensingNode::process_pending() {
   frames_.clear();
   reader_->take_data(frames_);
   for (const auto& frame : frames_) {
+    if (resend_.answer_repeat(frame.seq, *writer_, estimate_)) continue;
     if (!estimator_.update(frame, estimate_)) continue;
     writer_->write(estimate_);
+    resend_.answered(frame.seq);
     const std::uint64_t done = runtime::monotonic_ns();
     loop_.record(frame.stamp_ns, done);
     last_frame_ns_ = done;

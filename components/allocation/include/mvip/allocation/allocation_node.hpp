@@ -14,6 +14,7 @@
 #include "mvip/allocation/allocation_stage.hpp"
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/loop_statistics.hpp"
+#include "mvip/runtime/resend_answer.hpp"
 #include "mvip/runtime/node.hpp"
 
 namespace mvip::allocation {
@@ -38,6 +39,7 @@ class AllocationNode : public runtime::Node {
   std::vector<msg::WrenchCommand> commands_;
   std::vector<msg::ModeState> mode_states_;
   msg::CoilCurrents currents_;
+  runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   std::unique_ptr<bus::Writer<msg::CoilCurrents>> writer_;
   runtime::HealthReporter health_;
   // Readers last: destroyed first, so no callback outlives the members it uses.

@@ -14,6 +14,7 @@
 #include "mvip/control/control_law.hpp"
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/loop_statistics.hpp"
+#include "mvip/runtime/resend_answer.hpp"
 #include "mvip/runtime/node.hpp"
 
 namespace mvip::control {
@@ -43,6 +44,7 @@ class ControlNode : public runtime::Node {
   std::vector<msg::CalibrationResult> calibrations_;
   std::vector<msg::CoilCurrents> currents_;
   msg::WrenchCommand command_;
+  runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   msg::PlatformTelemetry telemetry_;
   std::unique_ptr<bus::Writer<msg::WrenchCommand>> command_writer_;
   std::unique_ptr<bus::Writer<msg::PlatformTelemetry>> telemetry_writer_;

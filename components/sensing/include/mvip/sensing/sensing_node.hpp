@@ -12,6 +12,7 @@
 
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/loop_statistics.hpp"
+#include "mvip/runtime/resend_answer.hpp"
 #include "mvip/runtime/node.hpp"
 #include "mvip/sensing/sensing_health.hpp"
 #include "mvip/sensing/state_estimator.hpp"
@@ -44,6 +45,7 @@ class SensingNode : public runtime::Node {
   std::uint64_t last_frame_ns_ = 0;
   std::vector<msg::SensorFrame> frames_;
   msg::StateEstimate estimate_;
+  runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   std::unique_ptr<bus::Writer<msg::StateEstimate>> writer_;
   runtime::HealthReporter health_;
   std::unique_ptr<bus::Reader<msg::SensorFrame>> reader_;  // last: destroyed first, so no callback outlives the members it uses

@@ -267,6 +267,11 @@ std::unique_ptr<StatorExcitation> build(const SpecFields& s, Build&& b) {
 }  // namespace
 
 std::unique_ptr<StatorExcitation> make_excitation(std::string_view spec) {
+  if (const auto at = spec.rfind('@'); at != std::string_view::npos) {
+    const SpecFields onset{std::string(spec), {std::string(spec.substr(at + 1))}};
+    const double onset_s = onset.number(0, "onset_s");
+    return build(onset, [&] { return std::make_unique<DelayedExcitation>(make_excitation(spec.substr(0, at)), onset_s); });
+  }
   const SpecFields s = split_spec(spec);
   const std::string& kind = s.fields[0];
   if (kind == "none") {

@@ -106,6 +106,20 @@ TEST(StatorExcitation, SpecRoundTripsThroughDescribe) {
   EXPECT_EQ(make_excitation("impulse:y:0.05:2")->describe(), "impulse:y:0.05:2:0.1");
   EXPECT_EQ(make_excitation("random:z:0.001:0.5:50:9")->describe(), "random:z:0.001:0.5:50:9");
   EXPECT_EQ(make_excitation("none")->describe(), "none");
+  EXPECT_EQ(make_excitation("sine:x:0.98:3@5")->describe(), "sine:x:0.98:3@5");
+}
+
+TEST(StatorExcitation, OnsetKeepsTheStatorAtRestThenPlaysTheExcitationFromItsStart) {
+  const auto delayed = make_excitation("sine:y:0.98:3@2.5");
+  const auto plain = make_excitation("sine:y:0.98:3");
+  for (double t : {0.0, 1.0, 2.49}) {
+    EXPECT_EQ(delayed->motion(t).position, Vec3::Zero()) << t;
+    EXPECT_EQ(delayed->motion(t).acceleration, Vec3::Zero()) << t;
+  }
+  for (double dt : {0.0, 0.1, 1.37}) {
+    EXPECT_EQ(delayed->motion(2.5 + dt).acceleration, plain->motion(dt).acceleration) << dt;
+    EXPECT_EQ(delayed->motion(2.5 + dt).position, plain->motion(dt).position) << dt;
+  }
 }
 
 TEST(StatorExcitation, ParseErrorsNameTheBadField) {
@@ -120,4 +134,7 @@ TEST(StatorExcitation, ParseErrorsNameTheBadField) {
   expect_spec_error("shake:x:1:2", "unknown kind 'shake'");
   expect_spec_error("", "unknown kind ''");
   expect_spec_error("none:x", "'none' with no parameters");
+  expect_spec_error("sine:x:0.98:3@soon", "onset_s 'soon'");
+  expect_spec_error("sine:x:0.98:3@-1", "onset_s must be >= 0");
+  expect_spec_error("sine:x:abc:3@1", "amplitude_mps2");
 }

@@ -106,6 +106,21 @@ class RandomExcitation final : public StatorExcitation {
   double tone_amplitude_;
 };
 
+// Another excitation that starts at onset_s: the stator rests until then and
+// moves as `inner` at (t - onset_s) after, so an operator can levitate and
+// settle before the disturbance arrives. Position is continuous at the
+// onset; velocity may step (an impulse), as when a station thruster fires.
+class DelayedExcitation final : public StatorExcitation {
+ public:
+  DelayedExcitation(std::unique_ptr<StatorExcitation> inner, double onset_s);
+  StatorMotion motion(double t) const override;
+  std::string describe() const override;
+
+ private:
+  std::unique_ptr<StatorExcitation> inner_;
+  double onset_;
+};
+
 // Section 2.2 / eq. 2: the largest recorded disturbance, 0.1 g at 3 Hz.
 std::unique_ptr<StatorExcitation> worst_case_excitation(Axis axis);
 
@@ -116,6 +131,7 @@ std::unique_ptr<StatorExcitation> worst_case_excitation(Axis axis);
 //   worst-case[:<axis>]                              (axis defaults to x)
 //   impulse:<axis>:<peak m/s^2>:<interval s>[:<width s>]  (width defaults to 0.1)
 //   random:<axis>:<rms m/s^2>:<f_lo Hz>:<f_hi Hz>[:<seed>] (seed defaults to 1)
+// Any of them may end in @<onset s> (e.g. sine:x:0.98:3@5): a DelayedExcitation.
 // <axis> is x, y or z. Throws std::invalid_argument naming the bad field.
 std::unique_ptr<StatorExcitation> make_excitation(std::string_view spec);
 

@@ -1,3 +1,4 @@
 # Tests that span components or processes (unit tests live next to their
 # component, in components/*/test).
 add_subdirectory(interop)
+add_subdirectory(latency)

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "mvip/bus/detail/confinement.hpp"
 #include "mvip/bus/participant_config.hpp"
 
 namespace mvip::bus::cyclone {
@@ -148,3 +149,9 @@ std::string load_confined_config(const std::string& uri, std::uint32_t domain_id
 }
 
 }  // namespace mvip::bus::cyclone
+
+namespace mvip::bus::detail {
+std::string confined_cyclone_config(const ParticipantConfig& config) {
+  return cyclone::load_confined_config(config.cyclone_uri, config.domain_id);
+}
+}  // namespace mvip::bus::detail

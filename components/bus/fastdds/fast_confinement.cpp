@@ -18,6 +18,7 @@
 #include <string>
 
 #include "fast_core.hpp"
+#include "mvip/bus/detail/confinement.hpp"
 
 namespace mvip::bus::fast {
 
@@ -83,3 +84,9 @@ dds::DomainParticipantQos confined_participant_qos(const ParticipantConfig& conf
 }
 
 }  // namespace mvip::bus::fast
+
+namespace mvip::bus::detail {
+eprosima::fastdds::dds::DomainParticipantQos confined_fastdds_participant_qos(const ParticipantConfig& config) {
+  return fast::confined_participant_qos(config);
+}
+}  // namespace mvip::bus::detail

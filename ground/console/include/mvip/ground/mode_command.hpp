@@ -1,0 +1,38 @@
+// What an operator's mode command is made of before it goes on the bus: the
+// mode from its name, a command id no other console (or earlier run) uses,
+// and how long to follow its acks. DDS-free.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "mvip/bus/messages.hpp"
+
+namespace mvip::ground {
+
+// "levitate" | "isolate" | "calibrate" | "lock" (case-insensitive) -> Mode;
+// throws std::invalid_argument naming the valid names on anything else.
+msg::Mode parse_mode_name(const std::string& name);
+
+// The command's name as operations.md spells it: "LEVITATE", ..., "LOCK"
+// (not the mode LOCKED it requests); other modes by their mode name.
+std::string command_name(msg::Mode mode);
+
+// "levitate, isolate, calibrate, lock": for help texts and error messages.
+std::string valid_mode_names();
+
+// Unique across processes and runs, never 0 (0 is reserved: "no command").
+// Thread-safe; a forked child gets ids of its own.
+std::uint64_t make_command_id();
+
+// The pure part of make_command_id: the `counter`-th id of a process whose
+// first id was drawn at `wall_ns` by `pid`. Distinct counters give distinct
+// ids; the mix spreads processes and runs over the whole 64-bit space.
+std::uint64_t command_id_from(std::uint64_t wall_ns, std::uint32_t pid, std::uint64_t counter);
+
+// How long the console follows a command's acks: its goal timeout (or health's
+// default for the mode when 0) plus a margin for the last ack to travel.
+std::chrono::milliseconds default_ack_wait(msg::Mode mode, double goal_timeout_s);
+
+}  // namespace mvip::ground

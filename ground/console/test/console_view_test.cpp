@@ -1,0 +1,144 @@
+// ConsoleState and the screens drawn from it: status, history, watch.
+#include <gtest/gtest.h>
+
+#include "mvip/ground/status_view.hpp"
+#include "mvip/ground/watch_view.hpp"
+
+namespace mvip::ground {
+namespace {
+
+constexpr std::uint64_t kSecond = 1'000'000'000ull;
+
+msg::CommandAck ack(std::uint64_t id, msg::AckStage stage, std::uint64_t stamp_s, std::string reason = {}) {
+  msg::CommandAck a;
+  a.command_id = id;
+  a.stage = stage;
+  a.requested_mode = msg::Mode::kIsolate;
+  a.current_mode = msg::Mode::kLocked;
+  a.stamp_ns = stamp_s * kSecond;
+  a.issuer = "console";
+  a.reason = std::move(reason);
+  return a;
+}
+
+msg::HealthStatus health(const std::string& name, msg::ComponentState state) {
+  msg::HealthStatus h;
+  h.component_name = name;
+  h.state = state;
+  h.heartbeat = 12;
+  h.detail = "all good";
+  return h;
+}
+
+TEST(ConsoleState, KeepsTheNewestStageOfEachCommandInStampOrder) {
+  ConsoleState s;
+  s.on_ack(ack(5, msg::AckStage::kExecuting, 20));
+  s.on_ack(ack(5, msg::AckStage::kAccepted, 19));  // a repeat from history: older stage
+  s.on_ack(ack(3, msg::AckStage::kRejected, 10));
+  s.on_ack(ack(5, msg::AckStage::kCompleted, 25));
+  const auto acks = s.acks();
+  ASSERT_EQ(acks.size(), 2u);
+  EXPECT_EQ(acks[0].command_id, 3u);
+  EXPECT_EQ(acks[1].stage, msg::AckStage::kCompleted);
+}
+
+TEST(ConsoleState, HoldsEachEventOnceAndTheNewest64) {
+  ConsoleState s;
+  msg::Event e;
+  e.source = "health";
+  for (std::uint64_t i = 1; i <= 70; ++i) {
+    e.seq = i;
+    s.on_event(e);
+    s.on_event(e);  // delivered again
+  }
+  ASSERT_EQ(s.events().size(), ConsoleState::kEventsKept);
+  EXPECT_EQ(s.events().front().seq, 7u);
+  EXPECT_EQ(s.events().back().seq, 70u);
+}
+
+TEST(ConsoleState, AComponentWhoseWriterIsGoneIsMarked) {
+  ConsoleState s;
+  s.on_health(health("sensing", msg::ComponentState::kNominal), 0);
+  s.on_health_gone("sensing");
+  s.on_health_gone("never-heard");  // nothing to mark, nothing added
+  ASSERT_EQ(s.components().size(), 1u);
+  EXPECT_FALSE(s.components().at("sensing").writer_alive);
+  EXPECT_NE(format_status(s, 0).find("[writer gone]"), std::string::npos);
+}
+
+TEST(StatusView, CoilMaskAsEightFlags) {
+  EXPECT_EQ(format_coil_mask(0xFB), "0xFB  1:ok 2:ok 3:FAIL 4:ok 5:ok 6:ok 7:ok 8:ok");
+  EXPECT_EQ(format_coil_mask(0x00).find("1:FAIL"), 6u);
+}
+
+TEST(StatusView, StageLineGivesTimeStageModeAndReason) {
+  EXPECT_EQ(format_stage_line(ack(1, msg::AckStage::kAccepted, 0), 0.0123), "+0.012 s ACCEPTED  (mode LOCKED)");
+  EXPECT_EQ(format_stage_line(ack(1, msg::AckStage::kRejected, 0, "not allowed"), 0.5),
+            "+0.500 s REJECTED  (mode LOCKED): not allowed");
+}
+
+TEST(StatusView, HistoryPrintsTheSameWhateverOrderTheAcksCameIn) {
+  const std::vector<msg::CommandAck> a{ack(9, msg::AckStage::kCompleted, 30), ack(4, msg::AckStage::kRejected, 10, "busy")};
+  const std::vector<msg::CommandAck> b{a[1], a[0]};
+  const auto text = format_history(a);
+  EXPECT_EQ(text, format_history(b));
+  EXPECT_LT(text.find("busy"), text.find("COMPLETED"));
+  EXPECT_NE(text.find("ISOLATE"), std::string::npos);
+  auto lock = ack(11, msg::AckStage::kCompleted, 40);
+  lock.requested_mode = msg::Mode::kLocked;
+  EXPECT_NE(format_history({lock}).find(" LOCK "), std::string::npos);  // the command, not the mode
+  EXPECT_EQ(format_history({}), "no commands\n");
+}
+
+TEST(StatusView, ScreenAndJsonCarryModeComponentsCoilsAndAcks) {
+  ConsoleState s;
+  msg::ModeState m;
+  m.mode = msg::Mode::kLevitate;
+  m.coil_health_mask = 0xFE;
+  s.on_mode_state(m);
+  s.on_health(health("control", msg::ComponentState::kDegraded), 1 * kSecond);
+  s.on_ack(ack(4, msg::AckStage::kRejected, 1, "busy"));
+  const auto text = format_status(s, 3 * kSecond);
+  EXPECT_NE(text.find("mode         LEVITATE"), std::string::npos) << text;
+  EXPECT_NE(text.find("1:FAIL 2:ok"), std::string::npos) << text;
+  EXPECT_NE(text.find("DEGRADED"), std::string::npos) << text;
+  EXPECT_NE(text.find("2.0 s"), std::string::npos) << text;  // heard 2 s before now
+  const auto j = status_json(s, 3 * kSecond);
+  EXPECT_EQ(j["mode"]["mode"], "LEVITATE");
+  EXPECT_EQ(j["mode"]["coil_healthy"][0], false);
+  EXPECT_EQ(j["components"][0]["name"], "control");
+  EXPECT_DOUBLE_EQ(j["components"][0]["heard_s_ago"].get<double>(), 2.0);
+  EXPECT_EQ(j["acks"][0]["reason"], "busy");
+}
+
+TEST(StatusView, WithoutModeStateTheScreenSaysSo) {
+  EXPECT_NE(format_status(ConsoleState{}, 0).find("no ModeState heard"), std::string::npos);
+  EXPECT_TRUE(status_json(ConsoleState{}, 0)["mode"].is_null());
+}
+
+TEST(WatchView, FlaggedRowsCarryTheirMarker) {
+  ConsoleState s;
+  msg::PlatformTelemetry t;
+  t.mode = msg::Mode::kIsolate;
+  t.pose[0] = 1.5e-3;
+  t.current[3] = 2.0;  // at the shipped 2 A limit
+  t.coil_health_mask = 0xFF;
+  s.on_telemetry(t, 10 * kSecond);
+  const TelemetryLimits limits(limits_for(core::PlatformConfig{}));
+  const auto frame = format_watch_frame(s, limits, 10 * kSecond);
+  EXPECT_NE(frame.find("x          +1500.0 um          +0.0 um/s    << WARN\n"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("4        +2.000 A  << ALARM\n"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("y             +0.0 um          +0.0 um/s\n"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("mode ISOLATE"), std::string::npos);
+  EXPECT_EQ(frame.find("\x1b"), std::string::npos);  // escape codes are the caller's
+  const auto later = format_watch_frame(s, limits, 11 * kSecond);
+  EXPECT_NE(later.find("stale"), std::string::npos) << later;
+}
+
+TEST(WatchView, WithoutTelemetryTheFrameSaysSo) {
+  const TelemetryLimits limits(limits_for(core::PlatformConfig{}));
+  EXPECT_NE(format_watch_frame(ConsoleState{}, limits, 0).find("no telemetry heard"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mvip::ground

@@ -172,7 +172,8 @@ TEST(Matcher, StrictDisposalNeedsTheRightInstanceTolerantOnlyReports) {
 }
 
 TEST(ExpectedFor, LateJoinerGetsTheLastSampleOfEachInstance) {
-  const auto qos = bus::qos_for(bus::QosProfile::kCommandStatus);  // keep-last 1
+  auto qos = bus::qos_for(bus::QosProfile::kCommandStatus);
+  qos.depth = 1;  // the calculation under test, not the shipped profile
   const auto acks = expected_for<msg::CommandAck>(Case::kLateJoin, qos);
   ASSERT_EQ(acks.size(), 4u);
   for (const auto& e : acks) EXPECT_EQ(e.sample.stage, msg::AckStage::kCompleted) << key_of(e.sample);

@@ -16,7 +16,10 @@ QosSpec qos_for(QosProfile profile) {
       // commands that were sent before it started.
       return {Reliability::kReliable, Durability::kVolatile, History::kKeepAll, 1, {}, {}, 0, 256};
     case QosProfile::kCommandStatus:
-      return {Reliability::kReliable, Durability::kTransientLocal, History::kKeepLast, 1, {}, {}, 0, 0};
+      // Keep-last 8 per instance: every stage of a command (at most four)
+      // reaches a console even when ACCEPTED and EXECUTING leave together;
+      // with depth 1 the second overwrote the first in the reader's cache.
+      return {Reliability::kReliable, Durability::kTransientLocal, History::kKeepLast, 8, {}, {}, 0, 0};
     case QosProfile::kTelemetry:
       return {Reliability::kReliable, Durability::kVolatile, History::kKeepLast, 16, {}, {}, 0, 0};
     case QosProfile::kEvent:

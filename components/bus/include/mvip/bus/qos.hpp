@@ -10,7 +10,7 @@ namespace mvip::bus {
 enum class QosProfile {
   kControlLoop,    // 2 kHz loop topics: best-effort, keep-last 1, deadline
   kCommand,        // ground commands: reliable, keep-all, volatile (never replayed to a restarted manager)
-  kCommandStatus,  // acks, mode state, calibration: reliable, transient-local, keep-last 1 per instance
+  kCommandStatus,  // acks, mode state, calibration: reliable, transient-local, keep-last 8 per instance
   kTelemetry,      // ground telemetry: reliable, keep-last 16
   kEvent,          // events: reliable, transient-local, keep-last 64 (a late console sees recent history)
   kHealth,         // component health: reliable, keep-last 1 per instance, liveliness lease

@@ -48,6 +48,10 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
     ::dup2(log_fd, STDOUT_FILENO);
     ::dup2(log_fd, STDERR_FILENO);
   }
+  // The parent's DDS sockets are not all close-on-exec: a child holding a
+  // copy of a bound unicast port steals datagrams meant for the parent and
+  // makes discovery flaky. Nothing but stdio crosses the exec.
+  ::close_range(3, ~0U, 0);
   ::execve(argv[0], argv, envp);
   ::_exit(127);
 }

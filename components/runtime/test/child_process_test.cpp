@@ -3,6 +3,7 @@
 #include "mvip/runtime/child_process.hpp"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -35,6 +36,18 @@ TEST(ChildProcess, ReportsTheExitCodeAndWritesOutputAndEnvironmentToTheLog) {
   EXPECT_EQ(child.wait_for_exit(5000ms), 3);
   EXPECT_FALSE(child.running());
   EXPECT_EQ(read_file(log), "value=42\n");
+  std::filesystem::remove(log);
+}
+
+TEST(ChildProcess, InheritsNoDescriptorBeyondStdio) {
+  const int leaked = ::open("/dev/null", O_RDONLY);  // not close-on-exec, like some DDS sockets
+  ASSERT_GE(leaked, 3);
+  const auto log = temp_log("child_fds");
+  ChildProcess child({{"/bin/sh", "-c", "ls /proc/self/fd"}, {}, log});
+  EXPECT_EQ(child.wait_for_exit(5000ms), 0);
+  ::close(leaked);
+  std::istringstream fds(read_file(log));
+  for (std::string fd; fds >> fd;) EXPECT_LE(std::stoi(fd), 3) << "descriptor " << fd << " crossed the exec";
   std::filesystem::remove(log);
 }
 

@@ -14,6 +14,13 @@ int main(int argc, char** argv) {
             ->capture_default_str()->check(CLI::NonNegativeNumber);
         app.add_option("--mode-state-period-s", opts.mode_state_period_s, "ModeState republication period")
             ->capture_default_str()->check(CLI::PositiveNumber);
+        // Lock-step simulation: a stalled chain is a slow machine, not a
+        // lost component, so tests on a loaded machine widen this bound.
+        app.add_option_function<double>(
+               "--loop-silence-ms",
+               [&](double ms) { opts.fault_monitor.loop_silence_ns = static_cast<std::uint64_t>(ms * 1e6); },
+               "a 2 kHz stream silent this long while floating counts as lost (default 50)")
+            ->check(CLI::Range(1.0, 60000.0));
       },
       [&](const mvip::runtime::NodeContext& ctx) { return std::make_unique<mvip::health::HealthNode>(ctx, opts); });
 }

@@ -32,11 +32,11 @@ endif()
 # into binaries as the default so that a build tree works without installing.
 set(MVIP_DEPLOYMENT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/deployment")
 
-# mvip_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [TIMEOUT s])
+# mvip_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [TIMEOUT s] [SERIAL])
 # One GoogleTest executable; every test case is registered with CTest and
 # carries a timeout so that no test process can hang CI.
 function(mvip_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT MVIP_BUILD_TESTS)
     return()
   endif()
@@ -46,7 +46,7 @@ function(mvip_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${T_NAME}
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${T_SERIAL}
     DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -2,3 +2,4 @@
 # component, in components/*/test).
 add_subdirectory(interop)
 add_subdirectory(latency)
+add_subdirectory(integration)

@@ -1,0 +1,16 @@
+# Multi-process integration tests: the flight components as separate
+# processes on a private DDS domain per test, commanded through the ground
+# console's CommandClient. RUN_SERIAL: each test runs a whole 2 kHz system,
+# and two at once on a 2-core machine would only measure the scheduler.
+file(GLOB MVIP_IT_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER MVIP_IT_SUPPORT EXCLUDE REGEX "_test\\.cpp$")
+add_library(mvip_integration_support STATIC ${MVIP_IT_SUPPORT})
+target_include_directories(mvip_integration_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvip_integration_support PUBLIC mvip_ground_link mvip_runtime mvip_core GTest::gtest)
+target_compile_definitions(mvip_integration_support PUBLIC MVIP_BUILD_DIR="${CMAKE_BINARY_DIR}")
+
+file(GLOB MVIP_IT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+mvip_add_test(NAME mvip_integration_tests SOURCES ${MVIP_IT_TESTS} LIBS mvip_integration_support
+              LABELS integration TIMEOUT 240 SERIAL)
+add_dependencies(mvip_integration_tests mvip-ground mvip-plant mvip-sensing mvip-control mvip-allocation mvip-health
+                 mvip-calibration)

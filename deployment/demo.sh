@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The main job: the whole MVIP flight software in simulation on loopback,
+# commanded from the ground console. Starts the six flight processes (plant
+# paced in real time at 2 kHz), then, as an operator would: status, LEVITATE,
+# ISOLATE, a live telemetry view while the station shakes the stator at the
+# worst case of the paper (0.1 g at 3 Hz, from 20 s), status, the command
+# history, LOCK. Every process stops by itself (--run-for) and is killed on
+# exit whatever happens.
+#
+#   deployment/demo.sh BUILD_DIR [--dds fast|cyclone|mixed] [--watch S]
+set -euo pipefail
+
+BUILD="${1:?usage: demo.sh BUILD_DIR [--dds fast|cyclone|mixed] [--watch S]}"
+shift
+STACK=fast
+WATCH_S=12
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dds) STACK="$2"; shift 2 ;;
+    --watch) WATCH_S="$2"; shift 2 ;;
+    *) echo "demo: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+case "$STACK" in fast|cyclone|mixed) ;; *) echo "demo: --dds must be fast, cyclone or mixed" >&2; exit 2 ;; esac
+
+DOMAIN="${MVIP_DDS_DOMAIN:-0}"
+LOGS="$(mktemp -d /tmp/mvip-demo.XXXXXX)"
+RUN_FOR=$((WATCH_S + 90))
+PIDS=()
+
+cleanup() {
+  for pid in "${PIDS[@]}"; do kill "$pid" 2>/dev/null || true; done
+  sleep 1
+  for pid in "${PIDS[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+
+# mixed: the sensor side on Cyclone DDS, the control side and ground on Fast DDS.
+stack_of() {
+  if [ "$STACK" != mixed ]; then echo "$STACK"; return; fi
+  case "$1" in plant|sensing|health) echo cyclone ;; *) echo fast ;; esac
+}
+
+start() {
+  local component="$1"; shift
+  "$BUILD/components/$component/mvip-$component" --dds "$(stack_of "$component")" --domain "$DOMAIN" \
+    --run-for "$RUN_FOR" "$@" >"$LOGS/$component.log" 2>&1 &
+  PIDS+=($!)
+}
+
+ground() {
+  echo
+  echo "\$ mvip-ground $*"
+  "$BUILD/ground/console/mvip-ground" "$@" --dds "$(stack_of ground)" --domain "$DOMAIN"
+}
+
+echo "Starting the flight processes on loopback, domain $DOMAIN ($STACK); logs in $LOGS"
+for c in health allocation control sensing calibration; do start "$c"; done
+start plant --pacing realtime --excitation "worst-case:x@20"
+sleep 3
+
+# ISOLATE needs a floater settled at the centre; on a busy machine real-time
+# jitter can unsettle it for a moment, and an operator simply tries again.
+isolate() {
+  for attempt in 1 2 3; do
+    ground mode isolate && return 0
+    echo "(ISOLATE refused, attempt $attempt of 3; trying again in 2 s)"
+    sleep 2
+  done
+  return 1
+}
+
+ground status
+ground mode levitate
+isolate
+if [ -t 1 ]; then
+  ground watch --duration "$WATCH_S"
+else
+  sleep "$WATCH_S"
+  ground watch --once
+fi
+ground status
+ground history
+ground mode lock
+echo
+echo "Demo done: the processes stop now (logs in $LOGS)."

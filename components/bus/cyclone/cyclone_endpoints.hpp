@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "cyclone_participant.hpp"
+#include "mvip/bus/detail/listener_callback.hpp"
 #include "cyclone_wire.hpp"
 
 namespace mvip::bus::cyclone {
@@ -88,7 +89,7 @@ class CycloneReader final : public Reader<Domain> {
     check(dds_waitset_attach(waitset_, condition_, 0), "dds_waitset_attach", spec.name);
   }
   ~CycloneReader() override {
-    // Deleting the reader first waits for a running listener callback.
+    callback_.clear();  // waits for a running callback; none starts after it
     dds_delete(waitset_);
     dds_delete(reader_);
     dds_delete(topic_);
@@ -114,10 +115,7 @@ class CycloneReader final : public Reader<Domain> {
   // thread ("recvUC" / "recv"), for a writer in this process the writing
   // thread inside its dds_write(). It must not block.
   void on_data_available(std::function<void()> callback) override {
-    {
-      std::lock_guard lock(callback_mutex_);
-      callback_ = std::move(callback);
-    }
+    callback_.set(std::move(callback));
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_data_available(listener, &CycloneReader::data_available);
     const dds_return_t rc = dds_set_listener(reader_, listener);
@@ -182,9 +180,7 @@ class CycloneReader final : public Reader<Domain> {
   }
 
   static void data_available(dds_entity_t, void* arg) {
-    auto* self = static_cast<CycloneReader*>(arg);
-    std::lock_guard lock(self->callback_mutex_);
-    if (self->callback_) self->callback_();
+    static_cast<CycloneReader*>(arg)->callback_.invoke();
   }
 
   dds_entity_t topic_ = 0;
@@ -192,8 +188,7 @@ class CycloneReader final : public Reader<Domain> {
   dds_entity_t waitset_ = 0;
   dds_entity_t condition_ = 0;
   std::atomic<std::uint64_t> malformed_{0};
-  std::mutex callback_mutex_;
-  std::function<void()> callback_;
+  detail::ListenerCallback callback_;
 };
 
 }  // namespace mvip::bus::cyclone

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fast_core.hpp"
+#include "mvip/bus/detail/listener_callback.hpp"
 
 namespace mvip::bus::fast {
 
@@ -88,7 +89,7 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
   }
   ~FastReader() override {
     reader_->set_listener(nullptr);
-    { std::lock_guard wait_for_running_callback(callback_mutex_); }
+    callback_.clear();  // waits for a running callback
     std::lock_guard lock(core_->mutex);
     core_->subscriber->delete_datareader(reader_);
   }
@@ -114,10 +115,7 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
     return reader_->wait_for_unread_message(to_duration(timeout));
   }
 
-  void on_data_available(std::function<void()> callback) override {
-    std::lock_guard lock(callback_mutex_);
-    callback_ = std::move(callback);
-  }
+  void on_data_available(std::function<void()> callback) override { callback_.set(std::move(callback)); }
 
   ReaderStatus status() const override {
     ReaderStatus s;
@@ -138,10 +136,7 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
   }
 
  private:
-  void on_data_available(dds::DataReader*) override {
-    std::lock_guard lock(callback_mutex_);
-    if (callback_) callback_();
-  }
+  void on_data_available(dds::DataReader*) override { callback_.invoke(); }
 
   static SampleInfo translate(const dds::SampleInfo& info) {
     SampleInfo s;
@@ -185,8 +180,7 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
   Wire wire_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, Domain> keys_;
   std::atomic<std::uint64_t> rejected_{0};
-  std::mutex callback_mutex_;
-  std::function<void()> callback_;
+  detail::ListenerCallback callback_;
 };
 
 }  // namespace mvip::bus::fast

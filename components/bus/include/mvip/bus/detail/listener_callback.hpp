@@ -1,0 +1,51 @@
+// The user's on_data_available callback as both backends hold it: guarded by
+// a mutex so that clear() (from a reader's destructor) waits for a callback
+// already running and no callback starts after it, and never letting an
+// exception escape onto a middleware thread, where it would terminate the
+// process (seen: a take() during teardown failing inside Cyclone's listener).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <mutex>
+
+namespace mvip::bus::detail {
+
+class ListenerCallback {
+ public:
+  void set(std::function<void()> callback) {
+    std::lock_guard lock(mutex_);
+    callback_ = std::move(callback);
+  }
+
+  // Called by the middleware's listener.
+  void invoke() noexcept {
+    std::lock_guard lock(mutex_);
+    if (!callback_) return;
+    try {
+      callback_();
+    } catch (const std::exception& e) {
+      if (failures_++ == 0) std::fprintf(stderr, "mvip bus: data callback failed: %s\n", e.what());
+    } catch (...) {
+      if (failures_++ == 0) std::fprintf(stderr, "mvip bus: data callback failed\n");
+    }
+  }
+
+  // Before the reader goes: returns once no callback runs, and none will.
+  void clear() {
+    std::lock_guard lock(mutex_);
+    callback_ = nullptr;
+  }
+
+  std::uint64_t failures() const { return failures_.load(); }
+
+ private:
+  std::mutex mutex_;
+  std::function<void()> callback_;
+  std::atomic<std::uint64_t> failures_{0};
+};
+
+}  // namespace mvip::bus::detail

@@ -1,2 +1,3 @@
 add_subdirectory(analyze)
 add_subdirectory(console)
+add_subdirectory(archive)

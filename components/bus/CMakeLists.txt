@@ -3,7 +3,7 @@
 # stack implements it; mvip_bus adds create_participant(), which picks the
 # backend at run time.
 add_library(mvip_bus_api STATIC
-  src/qos.cpp src/participant_config.cpp src/messages.cpp src/wire_bounds.cpp)
+  src/qos.cpp src/participant_config.cpp src/messages.cpp src/wire_bounds.cpp src/cdr.cpp)
 target_include_directories(mvip_bus_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mvip_bus_api PUBLIC mvip_core)
 target_compile_definitions(mvip_bus_api PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds")

@@ -43,3 +43,10 @@ inline constexpr std::array<TopicSpec, 11> kAll{
 }  // namespace topics
 
 }  // namespace mvip::bus
+
+// X(topic constant in mvip::bus::topics), for tools that need the typed
+// topic of every entry (recorder, replay): decltype gives Topic<msg::T>.
+#define MVIP_TOPIC_LIST(X)                                                              \
+  X(kSensorFrame) X(kStateEstimate) X(kWrenchCommand) X(kCoilCurrents) X(kHealthStatus) \
+  X(kModeCommand) X(kCommandAck) X(kModeState) X(kPlatformTelemetry) X(kEvent)          \
+  X(kCalibrationResult)

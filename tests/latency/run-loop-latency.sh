@@ -36,9 +36,17 @@ cleanup() {
 trap cleanup EXIT INT TERM
 
 common=(--dds "$stack" --domain "$domain" --run-for "$run_for" --log-level warn)
+# MVIP_LATENCY_RT_PRIORITY=N runs every component (and the tool) under
+# SCHED_FIFO priority N, as a flight computer runs its loop; needs the
+# privilege to (root or CAP_SYS_NICE).
+prio=()
+if [[ -n "${MVIP_LATENCY_RT_PRIORITY:-}" ]]; then
+  chrt -f "$MVIP_LATENCY_RT_PRIORITY" true 2>/dev/null || { echo "run-loop-latency: cannot use SCHED_FIFO here" >&2; exit 2; }
+  prio=(chrt -f "$MVIP_LATENCY_RT_PRIORITY")
+fi
 start() {  # start NAME ARGS...: one component in its own process, log in $logs/NAME.log
   local name=$1; shift
-  "$(bin "components/$name/mvip-$name")" "${common[@]}" "$@" >"$logs/$name.log" 2>&1 &
+  "${prio[@]}" "$(bin "components/$name/mvip-$name")" "${common[@]}" "$@" >"$logs/$name.log" 2>&1 &
   pids+=($!)
 }
 start health
@@ -48,4 +56,4 @@ start sensing
 start plant --pacing realtime
 
 echo "run-loop-latency: $stack, domain $domain, ${seconds} s per phase, logs in $logs" >&2
-"$tool" all --dds "$stack" --domain "$domain" --duration "$seconds" "${json[@]}"
+"${prio[@]}" "$tool" all --dds "$stack" --domain "$domain" --duration "$seconds" "${json[@]}"

@@ -15,6 +15,8 @@ struct StackMix {
   std::map<std::string, std::string> stacks;
 };
 
+void PrintTo(const StackMix& m, std::ostream* os) { *os << m.name; }
+
 class ClosedLoop : public ::testing::TestWithParam<StackMix> {};
 
 TEST_P(ClosedLoop, LevitatesIsolatesAndLocksOnCommand) {

@@ -8,7 +8,8 @@ add_library(mvip_ground_link STATIC ${MVIP_GROUND_SOURCES})
 target_include_directories(mvip_ground_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # mvip_health_logic for ModeTimeouts only: health's default goal timeouts and
 # the 600 s bound, so the console waits as long as health does.
-target_link_libraries(mvip_ground_link PUBLIC mvip_runtime mvip_core mvip_health_logic
+# mvip_archive for `history --archive`.
+target_link_libraries(mvip_ground_link PUBLIC mvip_runtime mvip_core mvip_health_logic mvip_archive
                       nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(mvip-ground src/main.cpp)

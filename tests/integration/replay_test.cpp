@@ -87,6 +87,16 @@ TEST_P(CrossVendorReplay, ReplayedArchiveIsIdenticalToTheLiveOne) {
   const auto code = diff.wait_for_exit(60s);
   std::printf("$ mvip-archive diff live replayed\n%s", slurp(dir_ / "diff.log").c_str());
   EXPECT_EQ(code, 0) << "the replayed archive differs from the live one";
+
+  // The operator's command history from the archive: every stage, not just the last.
+  auto history = start("mvip-ground", {"history", "--archive", live}, "history.log");
+  ASSERT_EQ(history.wait_for_exit(30s), 0) << slurp(dir_ / "history.log");
+  const std::string h = slurp(dir_ / "history.log");
+  std::printf("$ mvip-ground history --archive live\n%s", h.c_str());
+  for (const char* stage : {"ACCEPTED", "EXECUTING", "COMPLETED"}) EXPECT_NE(h.find(stage), std::string::npos) << stage;
+  auto missing = start("mvip-ground", {"history", "--archive", (dir_ / "nothing.mvip").string()}, "missing.log");
+  EXPECT_EQ(missing.wait_for_exit(30s), 2);
+  EXPECT_NE(slurp(dir_ / "missing.log").find("nothing.mvip"), std::string::npos) << slurp(dir_ / "missing.log");
 }
 
 INSTANTIATE_TEST_SUITE_P(

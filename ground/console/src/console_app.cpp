@@ -3,7 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "mvip/archive/sqlite.hpp"
 #include "mvip/core/platform_config_loader.hpp"
+#include "mvip/ground/archive_history.hpp"
+#include "mvip/ground/status_view.hpp"
 #include "mvip/ground/command_client.hpp"
 #include "mvip/ground/console_commands.hpp"
 #include "mvip/ground/mode_command.hpp"
@@ -45,6 +48,7 @@ void add_subcommands(CLI::App& app, Options& o) {
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   watch->add_flag("--once", o.watch.once, "print one frame without escape codes and exit");
   auto* history = add_subcommand(app, o, "history", "the last stage of every command heard on the bus");
+  history->add_option("--archive", o.history.archive, "print every stage recorded in this archive (mvip-record) instead of listening");
   history->add_option("--listen", o.history.listen_s, "listen this long before printing, s")
       ->check(CLI::PositiveNumber)->capture_default_str();
 }
@@ -63,6 +67,10 @@ void reject_unknown_command(const CLI::App& app, int argc, char** argv) {
 int dispatch(const CLI::App& app, const Options& o, std::ostream& out, std::ostream& err) {
   runtime::apply_log_level(o.common.log_level);
   if (app.got_subcommand("mode")) parse_mode_name(o.mode.mode_name);  // a bad name fails before DDS starts
+  if (app.got_subcommand("history") && !o.history.archive.empty()) {
+    out << format_history(acks_from_archive(o.history.archive));  // no bus needed
+    return kExitOk;
+  }
   const auto platform = core::load_platform_config(o.common.platform_file);
   auto config = runtime::participant_config(o.common);
   if (!o.partition.empty()) config.partitions = {o.partition};
@@ -90,6 +98,9 @@ int run_console(int argc, char** argv, std::ostream& out, std::ostream& err) {
     err << "mvip-ground: " << e.what() << "\n";
     return kExitNoAnswer;
   } catch (const std::invalid_argument& e) {
+    err << "mvip-ground: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const archive::ArchiveError& e) {  // history --archive: missing, foreign or corrupt file
     err << "mvip-ground: " << e.what() << "\n";
     return kExitUsage;
   } catch (const bus::BusError& e) {  // unconfined or broken DDS configuration, bad --dds

@@ -45,7 +45,8 @@ int run_watch(bus::Participant& participant, const core::PlatformConfig& platfor
               std::ostream& out, std::ostream& err);
 
 struct HistoryArgs {
-  double listen_s = 1.5;  // after discovery; transient-local acks arrive right after it
+  double listen_s = 3.5;  // after discovery, as for status
+  std::string archive;    // read every recorded stage from this archive instead of the bus
 };
 int run_history(bus::Participant& participant, const HistoryArgs& args, std::ostream& out, std::ostream& err);
 

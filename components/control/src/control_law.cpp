@@ -35,6 +35,7 @@ const char* non_finite_field(const msg::StateEstimate& e) {
 ControlLaw::ControlLaw(const core::PlatformConfig& platform, const ControlLawConfig& config)
     : controller_(platform.control, platform.mass_kg, platform.inertia_kgm2),
       linearisation_(platform),
+      setpoints_(config.setpoint),
       sweep_(config.sweep),
       config_(validated(config)),
       telemetry_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / config.telemetry_rate_hz))) {
@@ -86,16 +87,17 @@ bool ControlLaw::accept_seq(std::uint64_t seq) {
 }
 
 core::Pose ControlLaw::setpoint_at(std::uint64_t stamp_ns) {
+  const core::Pose base = setpoints_.at(mode_, static_cast<double>(stamp_ns) * 1e-9);
   if (mode_ != Mode::kCalibrate) {
     sweeping_ = false;
-    return trajectory_.at(0.0);
+    return base;
   }
   if (!sweeping_) {  // a new run starts at phase 0, at the centre
     sweeping_ = true;
     sweep_start_ns_ = stamp_ns;
   }
   const double t = stamp_ns > sweep_start_ns_ ? static_cast<double>(stamp_ns - sweep_start_ns_) * 1e-9 : 0.0;
-  return core::Pose::from_vector(trajectory_.at(0.0).as_vector() + sweep_.at(t));
+  return core::Pose::from_vector(base.as_vector() + sweep_.at(t));
 }
 
 StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t now_ns, msg::WrenchCommand& out) {

@@ -7,7 +7,8 @@
 //     loops are re-armed so the first floating step starts bumpless.
 //   LEVITATE, LOCKING, CALIBRATE: PlatformController in kLevitate (no
 //     acceleration compensation); ISOLATE: kIsolate.
-// Setpoint: the centre, or in CALIBRATE a small sweep-sine (CalibrationSweep).
+// Setpoint: the centre; in ISOLATE the SetpointProgram (centre, an offset or the
+// 6 mm circle); in CALIBRATE the centre plus a small sweep-sine (CalibrationSweep).
 // The loops' F_T' goes through FeedbackLinearisation (cable + gravity of the
 // platform) to the commanded F_C.
 #pragma once
@@ -17,6 +18,7 @@
 
 #include "mvip/bus/messages.hpp"
 #include "mvip/control/calibration_sweep.hpp"
+#include "mvip/control/setpoint_program.hpp"
 #include "mvip/core/feedback_linearisation.hpp"
 #include "mvip/core/platform_config.hpp"
 #include "mvip/core/platform_controller.hpp"
@@ -32,6 +34,7 @@ struct ControlLawConfig {
   double max_rectification_condition = 100.0;  // cond(R_rt) above this is refused
   std::uint64_t restart_window = 2000;   // seq drop (estimates) taken as a sensing restart
   SweepConfig sweep{};                   // CALIBRATE setpoint
+  SetpointSpec setpoint{};               // ISOLATE setpoint program (centre by default)
 };
 
 enum class StepOutcome { kCommanded, kZeroLocked, kIgnored, kRejected };
@@ -95,7 +98,7 @@ class ControlLaw {
 
   core::PlatformController controller_;
   core::FeedbackLinearisation linearisation_;
-  core::TrajectoryGenerator trajectory_;  // holds the centre
+  SetpointProgram setpoints_;
   CalibrationSweep sweep_;
   ControlLawConfig config_;
   std::uint64_t telemetry_period_ns_;

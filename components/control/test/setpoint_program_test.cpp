@@ -1,0 +1,70 @@
+// SetpointProgram: the centre outside ISOLATE; in ISOLATE, after start_s, an
+// offset or the 6 mm circle; back to the centre without a step on leaving.
+#include "mvip/control/setpoint_program.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mvip::control {
+namespace {
+
+using msg::Mode;
+
+TEST(SetpointProgram, HoldsTheCentreOutsideIsolateAndUntilTheStart) {
+  SetpointProgram p(parse_setpoint_spec("offset:0.001,0,0"));
+  EXPECT_EQ(p.at(Mode::kLevitate, 10.0).as_vector(), core::Vec6::Zero());
+  EXPECT_EQ(p.at(Mode::kIsolate, 11.0).as_vector(), core::Vec6::Zero());
+  EXPECT_EQ(p.at(Mode::kIsolate, 12.9).as_vector(), core::Vec6::Zero()) << "starts 2 s after entering ISOLATE";
+  EXPECT_FALSE(p.running());
+}
+
+TEST(SetpointProgram, GoesToTheOffsetOverTheRampAndBackToTheCentreOnLeaving) {
+  SetpointProgram p(parse_setpoint_spec("offset:0.001,-0.0005,0.0002"));
+  p.at(Mode::kIsolate, 0.0);
+  p.at(Mode::kIsolate, 2.0);  // starts
+  EXPECT_NEAR(p.at(Mode::kIsolate, 2.5).position.x(), 0.0005, 1e-12);
+  EXPECT_NEAR(p.at(Mode::kIsolate, 3.5).position.y(), -0.0005, 1e-12);
+  EXPECT_NEAR(p.at(Mode::kLocking, 10.0).position.x(), 0.001, 1e-12) << "no step when ISOLATE ends";
+  EXPECT_NEAR(p.at(Mode::kLocking, 10.5).position.x(), 0.0005, 1e-12);
+  EXPECT_NEAR(p.at(Mode::kLocking, 11.5).as_vector().norm(), 0.0, 1e-12);
+}
+
+TEST(SetpointProgram, CircleOfSixMillimetresStaysInsideTheStrokeAroundTheCentre) {
+  SetpointProgram p(parse_setpoint_spec("circle:0.006:10"));
+  p.at(Mode::kIsolate, 0.0);
+  double max_r = 0.0;
+  double last_x = 0.0;
+  for (double t = 2.0; t < 40.0; t += 0.01) {
+    const auto s = p.at(Mode::kIsolate, t);
+    EXPECT_LE(std::abs(s.position.x() - last_x), 0.003 * 2 * M_PI * 0.01 / 10 + 0.003 * 0.01 + 1e-9) << "step at " << t;
+    last_x = s.position.x();
+    if (t > 3.0) {
+      EXPECT_NEAR(std::hypot(s.position.x(), s.position.y()), 0.003, 1e-9) << t;
+      max_r = std::max(max_r, s.position.head<2>().cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_NEAR(max_r, 0.003, 1e-6);
+  EXPECT_TRUE(p.running());
+}
+
+TEST(SetpointProgram, SpecErrorsNameTheField) {
+  for (const auto& [spec, what] : std::vector<std::pair<std::string, std::string>>{
+           {"offset:1,2", "3 (x,y,z) or 6 values"},
+           {"offset:1,x,2", "offset 'x'"},
+           {"circle:0.006", "expected centre"},
+           {"circle:-0.006:10", "diameter must be > 0"},
+           {"circle:0.006:0", "period must be > 0"},
+           {"square:1", "expected centre"}}) {
+    try {
+      parse_setpoint_spec(spec);
+      FAIL() << spec << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(parse_setpoint_spec("centre").kind, SetpointSpec::Kind::kCentre);
+}
+
+}  // namespace
+}  // namespace mvip::control

@@ -1,26 +1,4 @@
 // mvip-health: the mode manager and FDIR on the bus (see docs/components/health.md).
-#include <memory>
+#include "mvip/health/registration.hpp"
 
-#include "health_node.hpp"
-#include "mvip/runtime/component_main.hpp"
-
-int main(int argc, char** argv) {
-  mvip::health::HealthOptions opts;
-  return mvip::runtime::component_main(
-      argc, argv, "health",
-      [&](CLI::App& app) {
-        app.add_option("--startup-grace-s", opts.startup_grace_s,
-                       "time after start before never-heard components count as lost (plus the heartbeat timeout)")
-            ->capture_default_str()->check(CLI::NonNegativeNumber);
-        app.add_option("--mode-state-period-s", opts.mode_state_period_s, "ModeState republication period")
-            ->capture_default_str()->check(CLI::PositiveNumber);
-        // Lock-step simulation: a stalled chain is a slow machine, not a
-        // lost component, so tests on a loaded machine widen this bound.
-        app.add_option_function<double>(
-               "--loop-silence-ms",
-               [&](double ms) { opts.fault_monitor.loop_silence_ns = static_cast<std::uint64_t>(ms * 1e6); },
-               "a 2 kHz stream silent this long while floating counts as lost (default 50)")
-            ->check(CLI::Range(1.0, 60000.0));
-      },
-      [&](const mvip::runtime::NodeContext& ctx) { return std::make_unique<mvip::health::HealthNode>(ctx, opts); });
-}
+int main(int argc, char** argv) { return mvip::runtime::component_main(argc, argv, mvip::health::registration()); }

@@ -1,0 +1,43 @@
+#include <memory>
+
+#include "mvip/control/control_node.hpp"
+#include "mvip/control/registration.hpp"
+
+namespace mvip::control {
+
+runtime::ComponentRegistration registration() {
+  auto opts = std::make_shared<ControlLawConfig>();
+  return {"control",
+          [opts](CLI::App& app) {
+            app.add_option("--telemetry-rate-hz", opts->telemetry_rate_hz, "PlatformTelemetry rate")
+                ->capture_default_str()->check(CLI::PositiveNumber);
+            app.add_option("--max-rectification-condition", opts->max_rectification_condition,
+                           "largest cond(R_rt) accepted from a calibration")
+                ->capture_default_str()->check(CLI::Range(1.0, 1e6));
+            app.add_option("--sweep-amplitude-m", opts->sweep.amplitude_m, "CALIBRATE sweep amplitude, translations")
+                ->capture_default_str()->check(CLI::NonNegativeNumber);
+            app.add_option("--sweep-amplitude-rad", opts->sweep.amplitude_rad, "CALIBRATE sweep amplitude, rotations")
+                ->capture_default_str()->check(CLI::NonNegativeNumber);
+            app.add_option_function<std::string>(
+                   "--setpoint", [opts](const std::string& spec) {
+                     const double start_s = opts->setpoint.start_s;  // whatever order the options came in
+                     opts->setpoint = parse_setpoint_spec(spec);
+                     opts->setpoint.start_s = start_s;
+                   },
+                   "ISOLATE setpoint: centre, offset:<x>,<y>,<z>[,<rx>,<ry>,<rz>] or circle:<diameter m>:<period s>")
+                ->check([](const std::string& spec) {
+                  try {
+                    parse_setpoint_spec(spec);
+                    return std::string();
+                  } catch (const std::invalid_argument& e) {
+                    return std::string(e.what());
+                  }
+                });
+            app.add_option("--setpoint-start-s", opts->setpoint.start_s, "the program starts this long after ISOLATE begins")
+                ->capture_default_str()->check(CLI::NonNegativeNumber);
+          },
+          [opts](const runtime::NodeContext& ctx) { return std::make_unique<ControlNode>(ctx, *opts); },
+          {}};
+}
+
+}  // namespace mvip::control

@@ -29,24 +29,17 @@ RUN_FOR=$((WATCH_S + 90))
 PIDS=()
 
 cleanup() {
+  # the launcher stops its processes in reverse order (bounded), then itself
   for pid in "${PIDS[@]}"; do kill "$pid" 2>/dev/null || true; done
-  sleep 1
-  for pid in "${PIDS[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
+  for pid in "${PIDS[@]}"; do wait "$pid" 2>/dev/null || true; done
 }
 trap cleanup EXIT
 
-# mixed: the sensor side on Cyclone DDS, the control side and ground on Fast DDS.
-stack_of() {
-  if [ "$STACK" != mixed ]; then echo "$STACK"; return; fi
-  case "$1" in plant|sensing|health) echo cyclone ;; *) echo fast ;; esac
-}
-
-start() {
-  local component="$1"; shift
-  "$BUILD/components/$component/mvip-$component" --dds "$(stack_of "$component")" --domain "$DOMAIN" \
-    --run-for "$RUN_FOR" "$@" >"$LOGS/$component.log" 2>&1 &
-  PIDS+=($!)
-}
+# fast: sim-single-host.yaml; mixed: the flight processes on Cyclone DDS,
+# ground on Fast DDS (mixed-stack.yaml); cyclone: the same, ground on Cyclone.
+DESCRIPTOR="$(dirname "$0")/sim-single-host.yaml"
+[ "$STACK" = fast ] || DESCRIPTOR="$(dirname "$0")/mixed-stack.yaml"
+stack_of() { if [ "$STACK" = cyclone ]; then echo cyclone; else echo fast; fi; }
 
 ground() {
   echo
@@ -54,9 +47,10 @@ ground() {
   "$BUILD/ground/console/mvip-ground" "$@" --dds "$(stack_of ground)" --domain "$DOMAIN"
 }
 
-echo "Starting the flight processes on loopback, domain $DOMAIN ($STACK); logs in $LOGS"
-for c in health allocation control sensing calibration; do start "$c"; done
-start plant --pacing realtime --excitation "worst-case:x@20"
+echo "Starting the flight processes on loopback, domain $DOMAIN ($STACK: $DESCRIPTOR); logs in $LOGS"
+"$BUILD/deployment/launcher/mvip-launch" "$DESCRIPTOR" --domain "$DOMAIN" --run-for "$RUN_FOR" --run-dir "$LOGS" \
+  --build-dir "$BUILD" >"$LOGS/launcher.log" 2>&1 &
+PIDS+=($!)
 sleep 3
 
 # ISOLATE needs a floater settled at the centre; on a busy machine real-time

@@ -1,0 +1,57 @@
+// What a launcher will do for one computer of a descriptor (or all of them):
+// the exact command line, environment, CPU/priority/memory settings and
+// restart policy of every process, and the DDS configuration files it writes
+// first. A pure function of the descriptor, so `--dry-run` and the tests see
+// exactly what a real launch does.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mvip/deployment/descriptor.hpp"
+
+namespace mvip::deployment {
+
+struct ProcessPlan {
+  std::string name;
+  std::string computer;
+  std::vector<std::string> components;
+  std::vector<std::string> argv;                         // argv[0]: the executable
+  std::vector<std::pair<std::string, std::string>> env;  // the DDS configuration it must use
+  std::vector<int> cpus;
+  std::optional<int> priority;
+  std::optional<std::uint64_t> memory_limit_mb;
+  RestartPolicy restart;
+  std::string log_path;
+};
+
+struct ConfigFile {
+  std::string path;
+  std::string content;
+};
+
+struct LaunchPlan {
+  std::vector<ConfigFile> files;      // written before any process starts
+  std::vector<ProcessPlan> processes;  // in start order; stopped in reverse
+};
+
+struct PlanOptions {
+  std::optional<std::string> computer;  // empty: every computer (single-host run)
+  std::optional<std::uint32_t> domain;  // overrides every partition's domain (tests, parallel runs)
+  double run_for_s = 0.0;               // > 0: every process stops by itself (--run-for)
+  std::string run_dir;                  // logs and generated DDS files
+  std::string loopback_dds_dir;         // deployment/dds
+  // "mvip-sensing" -> its path; throws when missing.
+  std::function<std::string(const std::string&)> locate;
+};
+
+// Throws DescriptorError for an unknown computer or one that hosts nothing.
+LaunchPlan build_plan(const Descriptor& descriptor, const PlanOptions& options);
+
+// Human-readable plan, one block per process (`mvip-launch --dry-run`).
+std::string describe(const LaunchPlan& plan);
+
+}  // namespace mvip::deployment

@@ -1,0 +1,137 @@
+#include "mvip/deployment/plan.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "mvip/deployment/dds_profiles.hpp"
+
+namespace mvip::deployment {
+namespace {
+
+std::string fixed(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void append_parameters(std::vector<std::string>& argv, const ComponentInstance& c) {
+  for (const auto& [key, values] : c.parameters) {
+    for (const auto& v : values) argv.insert(argv.end(), {"--" + key, v});
+  }
+}
+
+// The DDS configuration a process on `computer` must use: the shipped
+// loopback files, or the files this plan writes for a networked computer.
+std::vector<std::pair<std::string, std::string>> dds_environment(const Computer& computer, const PlanOptions& o) {
+  if (computer.loopback()) {
+    return {{"MVIP_FASTDDS_PROFILE", o.loopback_dds_dir + "/fastdds-loopback.xml"},
+            {"CYCLONEDDS_URI", "file://" + o.loopback_dds_dir + "/cyclonedds-loopback.xml"}};
+  }
+  return {{"MVIP_FASTDDS_PROFILE", o.run_dir + "/" + computer.name + "-fastdds.xml"},
+          {"CYCLONEDDS_URI", "file://" + o.run_dir + "/" + computer.name + "-cyclonedds.xml"}};
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DescriptorError("cannot read the DDS profile " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Co-located nodes on Fast DDS: intra-process delivery runs a reader's
+// callback inside the writer's call, and nodes that publish while holding
+// their own lock then deadlock each other (control <-> allocation, seen in
+// mvip-host). With it off, local samples take the asynchronous path.
+void use_colocation_profile(ProcessPlan& p, const Computer& computer, const std::vector<std::string>& peers,
+                            const PlanOptions& o, LaunchPlan& plan) {
+  const std::string base_xml = computer.loopback() ? read_text(o.loopback_dds_dir + "/fastdds-loopback.xml")
+                                                   : fastdds_profile_xml(computer, peers);
+  const std::string path = o.run_dir + "/" + p.name + "-fastdds-colocated.xml";
+  plan.files.push_back({path, without_intraprocess_delivery(base_xml)});
+  for (auto& [k, v] : p.env) {
+    if (k == "MVIP_FASTDDS_PROFILE") v = path;
+  }
+}
+
+ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const PlanOptions& o) {
+  const Partition& partition = d.partition(spec.partition);
+  const Computer& computer = d.computer(partition.computer);
+  ProcessPlan p;
+  p.name = spec.name;
+  p.computer = computer.name;
+  const bool hosted = spec.components.size() > 1;
+  p.argv = {o.locate(hosted ? "mvip-host" : "mvip-" + spec.components.front().component)};
+  const auto domain = o.domain.value_or(partition.domain);
+  p.argv.insert(p.argv.end(), {"--dds", partition.dds, "--domain", std::to_string(domain), "--name",
+                               hosted ? spec.name : spec.components.front().component});
+  if (!d.platform_file.empty()) p.argv.insert(p.argv.end(), {"--platform", d.platform_file});
+  if (o.run_for_s > 0) p.argv.insert(p.argv.end(), {"--run-for", fixed(o.run_for_s)});
+  for (const auto& c : spec.components) {
+    p.components.push_back(c.component);
+    if (hosted) p.argv.push_back(c.component);
+    append_parameters(p.argv, c);
+  }
+  p.env = dds_environment(computer, o);
+  // Only the bus reads this; see docs/deployment.md "DDS partitions".
+  if (!partition.dds_partitions.empty()) {
+    std::string joined;
+    for (const auto& name : partition.dds_partitions) joined += (joined.empty() ? "" : ",") + name;
+    p.env.emplace_back("MVIP_DDS_PARTITIONS", joined);
+  }
+  p.cpus = partition.cpus;
+  p.priority = partition.priority;
+  p.memory_limit_mb = partition.memory_limit_mb;
+  p.restart = spec.restart;
+  p.log_path = o.run_dir + "/" + spec.name + ".log";
+  return p;
+}
+
+}  // namespace
+
+LaunchPlan build_plan(const Descriptor& d, const PlanOptions& o) {
+  if (o.computer) d.computer(*o.computer);  // throws naming an unknown computer
+  LaunchPlan plan;
+  const auto peers = peer_addresses(d);
+  for (const auto& c : d.computers) {
+    if (c.loopback() || (o.computer && *o.computer != c.name)) continue;
+    plan.files.push_back({o.run_dir + "/" + c.name + "-fastdds.xml", fastdds_profile_xml(c, peers)});
+    plan.files.push_back({o.run_dir + "/" + c.name + "-cyclonedds.xml", cyclone_config_xml(c, peers)});
+  }
+  for (const auto& spec : d.processes) {
+    if (o.computer && d.computer(d.partition(spec.partition).computer).name != *o.computer) continue;
+    plan.processes.push_back(plan_process(d, spec, o));
+    const auto& computer = d.computer(d.partition(spec.partition).computer);
+    if (spec.components.size() > 1) use_colocation_profile(plan.processes.back(), computer, peers, o, plan);
+  }
+  if (plan.processes.empty()) {
+    throw DescriptorError(d.source + ": computer '" + o.computer.value_or("") + "' hosts no process");
+  }
+  return plan;
+}
+
+std::string describe(const LaunchPlan& plan) {
+  std::ostringstream s;
+  for (const auto& f : plan.files) s << "write " << f.path << "\n";
+  for (const auto& p : plan.processes) {
+    s << "process " << p.name << " on " << p.computer << ":";
+    for (const auto& a : p.argv) s << " " << a;
+    s << "\n";
+    for (const auto& [k, v] : p.env) s << "  env " << k << "=" << v << "\n";
+    if (!p.cpus.empty()) {
+      s << "  cpus";
+      for (int c : p.cpus) s << " " << c;
+      s << "\n";
+    }
+    if (p.priority) s << "  priority SCHED_FIFO " << *p.priority << "\n";
+    if (p.memory_limit_mb) s << "  memory limit " << *p.memory_limit_mb << " MiB\n";
+    s << "  restart " << (p.restart.kind == RestartPolicy::Kind::kNever ? "never" : "on-failure");
+    if (p.restart.kind == RestartPolicy::Kind::kOnFailure) {
+      s << " (max " << p.restart.max_restarts << ", backoff " << p.restart.backoff_ms << " ms)";
+    }
+    s << "\n  log " << p.log_path << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace mvip::deployment

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include "mvip/deployment/plan.hpp"
+
+namespace mvip::deployment {
+namespace {
+
+Descriptor two_computers() {
+  return parse_descriptor(R"(name: t
+computers: [{name: a, interface: veth-a, address: 10.9.0.1}, {name: b, interface: veth-b, address: 10.9.0.2}]
+partitions: [{name: pa, computer: a, domain: 4}, {name: pb, computer: b, dds: cyclone, domain: 4}]
+processes:
+  - {name: loop, partition: pa, components: [{component: sensing}, {component: control, parameters: {telemetry-rate-hz: 50}}]}
+  - {name: health, partition: pb, component: health}
+)",
+                          "t.yaml");
+}
+
+PlanOptions options(std::optional<std::string> computer) {
+  return PlanOptions{computer, std::nullopt, 30.0, "/run", MVIP_DEPLOYMENT_DIR "/dds",
+                     [](const std::string& exe) { return "/bin/" + exe; }};
+}
+
+TEST(Plan, OneComputersProcessesWithItsOwnDdsFiles) {
+  const auto plan = build_plan(two_computers(), options("a"));
+  ASSERT_EQ(plan.processes.size(), 1u);
+  const auto& loop = plan.processes[0];
+  const std::vector<std::string> argv = {"/bin/mvip-host", "--dds", "fast", "--domain", "4", "--name", "loop",
+                                         "--run-for", "30", "sensing", "control", "--telemetry-rate-hz", "50"};
+  EXPECT_EQ(loop.argv, argv);
+  ASSERT_GE(plan.files.size(), 2u);
+  EXPECT_EQ(plan.files[0].path, "/run/a-fastdds.xml");
+  EXPECT_NE(plan.files[0].content.find("<interfaceWhiteList><address>10.9.0.1</address>"), std::string::npos);
+  EXPECT_NE(plan.files[0].content.find("<address>10.9.0.2</address>"), std::string::npos);  // peer b
+  EXPECT_EQ(plan.files[0].content.find("10.9.0.2</address></interfaceWhiteList>"), std::string::npos);
+  EXPECT_NE(plan.files[1].content.find("<NetworkInterface address=\"10.9.0.1\""), std::string::npos);
+  EXPECT_NE(plan.files[1].content.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  // co-located on Fast DDS: its own profile without intra-process delivery
+  EXPECT_EQ(loop.env[0].second, "/run/loop-fastdds-colocated.xml");
+  EXPECT_NE(plan.files.back().content.find("<intraprocess_delivery>OFF"), std::string::npos);
+}
+
+TEST(Plan, SingleHostRunsEverythingAndLoopbackUsesShippedFiles) {
+  auto d = parse_descriptor("name: s\ncomputers: [{name: sim}]\npartitions: [{name: p, computer: sim}]\n"
+                            "processes: [{name: plant, partition: p, component: plant}]\n", "s.yaml");
+  auto o = options(std::nullopt);
+  o.domain = 51;
+  const auto plan = build_plan(d, o);
+  ASSERT_EQ(plan.processes.size(), 1u);
+  EXPECT_TRUE(plan.files.empty());
+  EXPECT_EQ(plan.processes[0].argv[0], "/bin/mvip-plant");
+  EXPECT_EQ(plan.processes[0].argv[4], "51");
+  EXPECT_EQ(plan.processes[0].env[0].second, MVIP_DEPLOYMENT_DIR "/dds/fastdds-loopback.xml");
+  EXPECT_EQ(build_plan(two_computers(), options(std::nullopt)).processes.size(), 2u);
+}
+
+TEST(Plan, UnknownComputerIsRefused) {
+  EXPECT_THROW(build_plan(two_computers(), options("c")), DescriptorError);
+}
+
+}  // namespace
+}  // namespace mvip::deployment

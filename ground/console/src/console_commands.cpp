@@ -67,11 +67,12 @@ int run_watch(bus::Participant& participant, const core::PlatformConfig& platfor
   BusView view(participant);
   ConsoleState state;
   if (args.once) {
-    // Telemetry comes at 50 Hz; the transient-local events and mode state
-    // right after discovery. Wait for both a little, then draw once.
+    // Telemetry comes at 50 Hz once control's writer has matched, which on a
+    // busy bus can take Fast DDS's 3 s discovery repair; the transient-local
+    // events and mode state come right after discovery. Then draw once.
     view.await_peer(state, kDiscoveryTimeout);
     const auto start = Clock::now();
-    view.listen(state, 1500ms, [&](const ConsoleState& s) { return s.telemetry() && Clock::now() - start > 300ms; });
+    view.listen(state, 5000ms, [&](const ConsoleState& s) { return s.telemetry() && Clock::now() - start > 300ms; });
     out << format_watch_frame(state, limits, runtime::monotonic_ns());
     return state.telemetry() ? kExitOk : kExitNoAnswer;
   }

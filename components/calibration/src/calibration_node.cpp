@@ -21,6 +21,7 @@ CalibrationNode::CalibrationNode(const runtime::NodeContext& ctx, const Calibrat
   mode_states_.reserve(256);  // take() appends at most 256: no allocation in the callbacks
   commands_.reserve(256);
   estimates_.reserve(256);
+  due_.reserve(64);
   // Mode first: a transient-local ModeState already there applies before the first estimate.
   mode_reader_->on_data_available([this] { process_pending_mode_states(); });
   process_pending_mode_states();
@@ -48,7 +49,11 @@ void CalibrationNode::process_pending_estimates() {
   estimates_.clear();
   estimate_reader_->take_data(estimates_);
   for (const auto& e : estimates_) {
-    if (const auto outcome = run_.on_estimate(e)) publish(*outcome);
+    due_.clear();
+    delay_line_.push(e, due_);
+    for (const auto& d : due_) {
+      if (const auto outcome = run_.on_estimate(d)) publish(*outcome);
+    }
   }
 }
 

@@ -29,7 +29,7 @@ RunOutcome CalibrationRun::finish(const msg::StateEstimate& e, std::string abort
   for (int coil = 0; coil < core::kCoils; ++coil) {  // the model in use: not re-estimated here
     for (int j = 0; j < 10; ++j) r.actuator_coefficients(coil * 10 + j) = platform_.actuators[static_cast<std::size_t>(coil)].g[static_cast<std::size_t>(j)];
   }
-  r.convergence = estimator_.relative_change();
+  r.convergence = standard_error();  // what convergence was judged on
   r.residual_history = residual_history_;
   phase_ = RunPhase::kFinished;
   last_run_aborted_ = !r.converged;
@@ -62,7 +62,8 @@ RunHealth CalibrationRun::assess() const {
   if (done < config_.min_updates) {
     detail += std::to_string(100 * done / config_.min_updates) + "% of " + std::to_string(config_.min_updates) + " updates";
   } else {
-    detail += std::to_string(done) + " updates, change " + sci(estimator_.relative_change()) + ", residual " +
+    detail += std::to_string(done) + " updates, standard error " + sci(standard_error_at_window_) + ", change " +
+              sci(estimator_.relative_change()) + ", residual " +
               sci(residual_history_.empty() ? INFINITY : residual_history_.back());
   }
   return {S::kNominal, detail};

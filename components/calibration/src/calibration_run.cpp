@@ -18,6 +18,7 @@ void require(bool ok, const std::string& what) {
 
 const CalibrationConfig& validated(const CalibrationConfig& c) {
   require(c.min_updates >= 1, "min_updates must be >= 1");
+  require(std::isfinite(c.max_standard_error) && c.max_standard_error > 0.0, "max_standard_error must be finite and > 0");
   require(std::isfinite(c.max_relative_change) && c.max_relative_change > 0.0, "max_relative_change must be finite and > 0");
   require(std::isfinite(c.max_normalised_residual) && c.max_normalised_residual > 0.0,
           "max_normalised_residual must be finite and > 0");
@@ -48,9 +49,12 @@ CalibrationRun::CalibrationRun(const core::PlatformConfig& p, const CalibrationC
       config_(validated(config)),
       estimator_(p.mass_kg, p.inertia_kgm2, config.estimator),
       cable_(p.cable, p.mass_kg, false, 0.0),
-      rotation_(p.control.loop_rate_hz, config.filter_cutoff_hz),
-      regressor_filter_(low_pass_alpha(config.filter_cutoff_hz, p.control.loop_rate_hz, "CalibrationConfig")),
-      output_filter_(low_pass_alpha(config.filter_cutoff_hz, p.control.loop_rate_hz, "CalibrationConfig")) {
+      rotation_(p.control.loop_rate_hz, config.filter_cutoff_hz, low_pass_stages(config.filter_stages, "CalibrationConfig")),
+      regressor_filter_(low_pass_alpha(config.filter_cutoff_hz, p.control.loop_rate_hz, "CalibrationConfig"), config.filter_stages),
+      output_filter_(low_pass_alpha(config.filter_cutoff_hz, p.control.loop_rate_hz, "CalibrationConfig"), config.filter_stages) {
+  noise_inflation_ = low_pass_noise_inflation(low_pass_alpha(config.filter_cutoff_hz, p.control.loop_rate_hz, "CalibrationConfig"),
+                                              config.filter_stages);
+  entry_scale_.tail<3>().setConstant(std::sqrt(p.inertia_kgm2.trace() / (3.0 * p.mass_kg)));
   inertia_inverse_.topLeftCorner<3, 3>() = core::Mat3::Identity() / p.mass_kg;
   inertia_inverse_.bottomRightCorner<3, 3>() = p.inertia_kgm2.inverse();
   residual_history_.reserve(msg::kResidualHistoryMax);
@@ -81,6 +85,7 @@ void CalibrationRun::start_run(std::uint64_t stamp_ns) {
   restart_filters();
   commands_.fill(Slot{});
   residual_history_.clear();
+  standard_error_at_window_ = INFINITY;
   last_run_aborted_ = false;
 }
 
@@ -129,11 +134,18 @@ std::optional<RunOutcome> CalibrationRun::on_estimate(const msg::StateEstimate& 
   if (phase_ != RunPhase::kRunning) return std::nullopt;
   if (auto why = check_run_limits(e)) return finish(e, *why);
   if (auto why = feed(e)) return finish(e, *why);
-  if (estimator_.updates() >= config_.min_updates &&
-      estimator_.converged(config_.max_relative_change, config_.max_normalised_residual)) {
+  if (estimator_.updates() >= config_.min_updates && standard_error() <= config_.max_standard_error) {
     return converge(e);
   }
   return std::nullopt;
+}
+
+// SE(j, k) * s_k / s_j: the error of entry (j, k) in output j per unit of
+// input k, both in "force at the radius of gyration" units, so that force and
+// torque entries are judged alike (cf. rectification.md).
+double CalibrationRun::standard_error() const {
+  const core::Mat6 se = estimator_.standard_errors(noise_inflation_);
+  return (entry_scale_.cwiseInverse().asDiagonal() * se * entry_scale_.asDiagonal()).maxCoeff();
 }
 
 std::optional<std::string> CalibrationRun::check_run_limits(const msg::StateEstimate& e) {
@@ -187,6 +199,7 @@ std::optional<std::string> CalibrationRun::feed(const msg::StateEstimate& e) {
   if (estimator_.updates() % window == 0) {
     if (residual_history_.size() == msg::kResidualHistoryMax) residual_history_.erase(residual_history_.begin());
     residual_history_.push_back(estimator_.normalised_residual());
+    standard_error_at_window_ = standard_error();
   }
   return std::nullopt;
 }

@@ -2,9 +2,10 @@
 
 namespace mvip::calibration {
 
-RotationalAccelerationEstimator::RotationalAccelerationEstimator(double frame_rate_hz, double cutoff_hz)
+RotationalAccelerationEstimator::RotationalAccelerationEstimator(double frame_rate_hz, double cutoff_hz, int stages)
     : frame_rate_hz_(frame_rate_hz),
-      filter_(low_pass_alpha(cutoff_hz, frame_rate_hz, "RotationalAccelerationEstimator")) {}
+      filter_(low_pass_alpha(cutoff_hz, frame_rate_hz, "RotationalAccelerationEstimator"),
+              low_pass_stages(stages, "RotationalAccelerationEstimator")) {}
 
 std::optional<core::Vec3> RotationalAccelerationEstimator::update(std::uint64_t sensor_seq, const core::Vec3& rates) {
   if (!rates.allFinite()) throw std::invalid_argument("RotationalAccelerationEstimator::update: rates are not finite");

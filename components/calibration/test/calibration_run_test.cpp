@@ -36,7 +36,7 @@ TEST(CalibrationRun, ConvergesOnAKnownCouplingAndItsRectificationInvertsIt) {
   EXPECT_GE(r.stamp_ns, 2'500'000'000ull);  // never before the run's ModeState
   expect_close(r.coupling, test::true_coupling());
   expect_close(r.rectification * test::true_coupling(), core::Mat6::Identity());
-  EXPECT_LE(r.convergence, test::fast_config().max_relative_change);
+  EXPECT_LE(r.convergence, test::fast_config().max_standard_error);  // convergence is judged on it
   EXPECT_GE(run.estimator().updates(), test::fast_config().min_updates);
   EXPECT_EQ(r.residual_history.size(), run.estimator().updates() / 500);
   EXPECT_LT(r.residual_history.back(), test::fast_config().max_normalised_residual);

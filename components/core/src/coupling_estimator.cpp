@@ -37,6 +37,7 @@ void CouplingEstimator::reset() {
   window_start_ = r_cp_;
   relative_change_ = std::numeric_limits<double>::infinity();
   residual_energy_ = output_energy_ = 0.0;
+  residual_power_.setZero();
   updates_ = 0;
 }
 
@@ -63,6 +64,7 @@ void CouplingEstimator::update(const Vec6& commanded_wrench, const Vec6& measure
   const double alpha = 1.0 / cfg_.window;
   residual_energy_ += alpha * (error.squaredNorm() - residual_energy_);
   output_energy_ += alpha * (y.squaredNorm() - output_energy_);
+  residual_power_ += alpha * (error.cwiseAbs2() - residual_power_);
   if (++updates_ % static_cast<std::uint64_t>(cfg_.window) == 0) {
     relative_change_ = (r_cp_ - window_start_).norm() / std::max(r_cp_.norm(), 1e-12);
     window_start_ = r_cp_;
@@ -88,6 +90,13 @@ double CouplingEstimator::normalised_residual() const {
 
 bool CouplingEstimator::converged(double max_relative_change, double max_normalised_residual) const {
   return relative_change_ <= max_relative_change && normalised_residual() <= max_normalised_residual;
+}
+
+Mat6 CouplingEstimator::standard_errors(double correlation) const {
+  if (!(std::isfinite(correlation) && correlation >= 1.0))
+    throw std::invalid_argument("CouplingEstimator::standard_errors: correlation must be finite and >= 1");
+  if (updates_ == 0) return Mat6::Constant(std::numeric_limits<double>::infinity());
+  return (correlation * residual_power_ * p_.diagonal().transpose()).cwiseSqrt();
 }
 
 double CouplingEstimator::condition_number() const {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mvip/calibration/estimate_delay_line.hpp"
 #include "mvip/calibration/calibration_run.hpp"
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/node.hpp"
@@ -41,6 +42,8 @@ class CalibrationNode : public runtime::Node {
   std::vector<msg::ModeState> mode_states_;
   std::vector<msg::WrenchCommand> commands_;
   std::vector<msg::StateEstimate> estimates_;
+  std::vector<msg::StateEstimate> due_;  // released by the delay line
+  EstimateDelayLine delay_line_;
   std::unique_ptr<bus::Writer<msg::CalibrationResult>> result_writer_;
   std::unique_ptr<bus::Writer<msg::Event>> event_writer_;
   runtime::HealthReporter health_;

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,13 +35,18 @@ struct CalibrationConfig {
   // large so the prior R = I weighs nothing after a few hundred samples.
   core::CouplingEstimatorConfig estimator{1.0, 1e4, 6e4, 2000};
   std::uint64_t min_updates = 60'000;     // 30 s at 2 kHz: one full 0.1 -> 2 Hz half-sweep
-  double max_relative_change = 1e-3;      // per window (1 s)
-  double max_normalised_residual = 0.05;  // running |e|^2 / |y|^2
+  // Convergence: every R_cp entry's standard error (from the covariance, the
+  // residual noise and the filter's noise inflation), made dimensionless with
+  // the radius of gyration for the torque rows and columns, below this.
+  double max_standard_error = 5e-3;
+  double max_relative_change = 1e-3;      // diagnostic only (reported, not judged)
+  double max_normalised_residual = 0.05;  // diagnostic only (reported, not judged)
   double max_condition = 100.0;           // cond_2(R_cp) accepted at the end
   double timeout_s = 240.0;               // of estimate time, under health's 300 s
   double max_translation_m = 2e-3;        // |[x y z]| envelope
   double max_angle_rad = 20e-3;           // |[rx ry rz]| envelope
-  double filter_cutoff_hz = 10.0;         // shared low-pass, 5x the sweep's top frequency
+  double filter_cutoff_hz = 10.0;         // shared low-pass, 4x the sweep's top frequency
+  int filter_stages = 3;                  // cascaded one-poles: band-limits the differentiated rates' noise
   std::uint64_t restart_window = 2000;    // seq drop taken as a restarted peer
 };
 
@@ -75,6 +81,8 @@ class CalibrationRun {
   std::optional<RunOutcome> on_estimate(const msg::StateEstimate& estimate);
 
   RunHealth assess() const;
+  // The largest dimensionless standard error of an R_cp entry (infinity before any update).
+  double standard_error() const;
   RunPhase phase() const { return phase_; }
   std::uint64_t run_id() const { return run_id_; }
   const core::CouplingEstimator& estimator() const { return estimator_; }
@@ -104,6 +112,8 @@ class CalibrationRun {
   core::CouplingEstimator estimator_;
   core::FeedbackLinearisation cable_;  // gravity off: the cable force model only
   core::Mat6 inertia_inverse_ = core::Mat6::Identity();  // blockdiag(M, J)^-1
+  core::Vec6 entry_scale_ = core::Vec6::Ones();  // 1 for forces, the radius of gyration for torques
+  double noise_inflation_ = 1.0;                  // of white noise through the shared filter
   RotationalAccelerationEstimator rotation_;
   LowPass<6> regressor_filter_;
   LowPass<6> output_filter_;
@@ -116,6 +126,7 @@ class CalibrationRun {
   std::uint64_t first_estimate_ns_ = 0;
   std::array<Slot, kCommandSlots> commands_{};
   std::vector<double> residual_history_;
+  double standard_error_at_window_ = INFINITY;  // for the health detail: whole windows only
   std::string summary_ = "idle";  // health detail between runs
   bool last_run_aborted_ = false;
 

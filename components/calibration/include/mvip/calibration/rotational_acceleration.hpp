@@ -2,7 +2,7 @@
 // floater accelerometers measure only translation). Backward difference of
 // consecutive frames, (w_k - w_{k-1}) / T with T the nominal frame period
 // (frames are equally spaced in sample time; stamps carry bus jitter), then
-// the one-pole LowPass. The difference is the MEAN acceleration over the
+// the LowPass. The difference is the MEAN acceleration over the
 // interval k-1 -> k, i.e. the one the command of frame k-1 caused (the
 // currents are held over that interval). The velocity is sensing's Euler-rate
 // estimate; within the calibration envelope (<= 20 mrad) Euler rates equal
@@ -19,8 +19,9 @@ namespace mvip::calibration {
 
 class RotationalAccelerationEstimator {
  public:
-  // Throws std::invalid_argument unless 0 < cutoff_hz < frame_rate_hz / 2.
-  RotationalAccelerationEstimator(double frame_rate_hz, double cutoff_hz);
+  // Throws std::invalid_argument unless 0 < cutoff_hz < frame_rate_hz / 2 and
+  // 1 <= stages <= kMaxLowPassStages.
+  RotationalAccelerationEstimator(double frame_rate_hz, double cutoff_hz, int stages = 1);
 
   // The filtered angular acceleration (rad/s^2) once two consecutive frames
   // (sensor_seq + 1) are seen; nullopt for the first frame and after a gap,

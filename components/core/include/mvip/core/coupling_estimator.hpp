@@ -40,6 +40,14 @@ class CouplingEstimator {
   // Running mean of |a-priori residual|^2 / |M a|^2 over about one window.
   double normalised_residual() const;
   bool converged(double max_relative_change, double max_normalised_residual) const;
+  // Standard error of every R_cp entry from the estimator's own covariance:
+  // SE(j, k) = sqrt(noise_j * P_kk * correlation), with noise_j the running
+  // mean of row j's squared a-priori residual (about one window) and
+  // `correlation` the variance inflation of coloured noise (1 for white; for
+  // noise through a one-pole low-pass with pole a, (1 + a) / (1 - a)).
+  // For lambda = 1, P ~ (sum phi phi')^-1, so this is the least-squares error.
+  // Throws std::invalid_argument unless correlation is finite and >= 1.
+  Mat6 standard_errors(double correlation = 1.0) const;
 
   std::uint64_t updates() const { return updates_; }
   int covariance_resets() const { return resets_; }
@@ -56,6 +64,7 @@ class CouplingEstimator {
   double relative_change_ = 0.0;
   double residual_energy_ = 0.0;
   double output_energy_ = 0.0;
+  Vec6 residual_power_ = Vec6::Zero();  // per row, running mean of e_j^2
   std::uint64_t updates_ = 0;
   int resets_ = 0;
 };

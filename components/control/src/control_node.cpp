@@ -37,6 +37,7 @@ ControlNode::ControlNode(const runtime::NodeContext& ctx, const ControlLawConfig
 
 void ControlNode::process_pending_estimates() {
   std::lock_guard lock(mutex_);
+  apply_latest_currents();
   estimates_.clear();
   estimate_reader_->take_data(estimates_);
   for (const auto& estimate : estimates_) {
@@ -80,10 +81,17 @@ void ControlNode::process_pending_calibrations() {
 }
 
 void ControlNode::process_pending_currents() {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(currents_mutex_);
   currents_.clear();
   currents_reader_->take_data(currents_);
-  if (!currents_.empty()) law_.set_coil_currents(currents_.back());
+  if (!currents_.empty()) latest_currents_ = currents_.back();
+}
+
+// Under mutex_: hands the latest currents (telemetry, power) to the law.
+void ControlNode::apply_latest_currents() {
+  std::lock_guard lock(currents_mutex_);
+  if (latest_currents_) law_.set_coil_currents(*latest_currents_);
+  latest_currents_.reset();
 }
 
 void ControlNode::housekeeping(std::uint64_t now_ns) {

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ class ControlNode : public runtime::Node {
   void process_pending_currents();
 
  private:
+  void apply_latest_currents();
+
   std::string name_;
   std::mutex mutex_;
   ControlLaw law_;
@@ -42,7 +45,13 @@ class ControlNode : public runtime::Node {
   std::vector<msg::StateEstimate> estimates_;
   std::vector<msg::ModeState> mode_states_;
   std::vector<msg::CalibrationResult> calibrations_;
+  // Guarded by currents_mutex_ alone, never by mutex_: co-located with
+  // allocation, the currents arrive synchronously inside control's own
+  // WrenchCommand write (Fast DDS intra-process delivery), while mutex_ is
+  // held; taking mutex_ there deadlocked the loop.
+  std::mutex currents_mutex_;
   std::vector<msg::CoilCurrents> currents_;
+  std::optional<msg::CoilCurrents> latest_currents_;
   msg::WrenchCommand command_;
   runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   msg::PlatformTelemetry telemetry_;

@@ -38,7 +38,8 @@ ControlLaw::ControlLaw(const core::PlatformConfig& platform, const ControlLawCon
       setpoints_(config.setpoint),
       sweep_(config.sweep),
       config_(validated(config)),
-      telemetry_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / config.telemetry_rate_hz))) {
+      telemetry_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / config.telemetry_rate_hz))),
+      frame_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / platform.control.loop_rate_hz))) {
   controller_.set_mode(core::ControlMode::kLevitate);
 }
 
@@ -128,7 +129,12 @@ StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t n
     // per body): their compensation input is 0.
     core::Vec6 accel;
     accel << estimate.floater_accel, core::Vec3::Zero();
-    const core::Vec6 virtual_wrench = controller_.step(setpoint_at(estimate.stamp_ns), measured, accel);
+    // Setpoints run on the platform's clock, the frame count, not on the
+    // stamps: in lock-step the stamps are wall time at whatever speed the
+    // machine runs, and a sweep or circle timed by them would not be the one
+    // the physics sees (nor the same twice). In real time the two agree.
+    const std::uint64_t frame_ns = estimate.sensor_seq * frame_period_ns_;
+    const core::Vec6 virtual_wrench = controller_.step(setpoint_at(frame_ns), measured, accel);
     wrench = linearisation_.command_wrench(virtual_wrench, estimate.pose, estimate.velocity);
     outcome = StepOutcome::kCommanded;
     ++counters_.commanded;

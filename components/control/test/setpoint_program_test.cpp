@@ -2,6 +2,8 @@
 // offset or the 6 mm circle; back to the centre without a step on leaving.
 #include "mvip/control/setpoint_program.hpp"
 
+#include "law_fixture.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,6 +66,30 @@ TEST(SetpointProgram, SpecErrorsNameTheField) {
     }
   }
   EXPECT_EQ(parse_setpoint_spec("centre").kind, SetpointSpec::Kind::kCentre);
+}
+
+}  // namespace
+}  // namespace mvip::control
+
+namespace mvip::control {
+namespace {
+
+// Lock-step stamps are wall time at the machine's speed: the CALIBRATE sweep
+// and the ISOLATE programs must follow the frames, or the physics would see
+// a different excitation on every run.
+TEST(ControlLawSetpoints, FollowTheFrameCountNotTheStamps) {
+  ControlLaw steady(test::tuned_platform());
+  ControlLaw jittery(test::tuned_platform());
+  for (ControlLaw* law : {&steady, &jittery}) law->set_mode_state(test::mode_state(Mode::kCalibrate));
+  msg::WrenchCommand a, b;
+  for (std::uint64_t k = 0; k < 4000; ++k) {
+    auto e = test::estimate(k);
+    steady.step(e, 0, a);
+    e.stamp_ns = 1'000'000'000ull + k * test::kPeriodNs * 3 + (k % 7) * 200'000;  // a slow, uneven machine
+    jittery.step(e, 0, b);
+    ASSERT_EQ(a.wrench, b.wrench) << "frame " << k;
+  }
+  EXPECT_GT(a.wrench.norm(), 0.0) << "the sweep commanded nothing";
 }
 
 }  // namespace

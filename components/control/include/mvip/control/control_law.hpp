@@ -102,6 +102,7 @@ class ControlLaw {
   CalibrationSweep sweep_;
   ControlLawConfig config_;
   std::uint64_t telemetry_period_ns_;
+  std::uint64_t frame_period_ns_;  // one sensor frame: the setpoints' clock
 
   msg::Mode mode_ = msg::Mode::kLocked;
   bool mode_known_ = false;

@@ -66,7 +66,9 @@ TEST(CycloneReader, DisposedInstanceIsSeenAsDisposedWithItsKey) {
   EXPECT_EQ(got[0].data.component_name, "estimator");
 }
 
-TEST(CycloneReader, LateJoinerGetsLastAckOfEveryCommand) {
+// command_status keeps the last 8 samples per instance: a late joiner gets
+// every stage of every command, in order.
+TEST(CycloneReader, LateJoinerGetsEveryStageOfEveryCommand) {
   auto p = create_participant(cyclone_config("cyclone_late_joiner"));
   auto writer = p->create_writer(topics::kCommandAck);
   for (std::uint64_t id = 1; id <= 3; ++id) {
@@ -78,15 +80,16 @@ TEST(CycloneReader, LateJoinerGetsLastAckOfEveryCommand) {
     }
   }
   auto reader = p->create_reader(topics::kCommandAck);  // joins after all writes
-  auto got = take_at_least(*reader, 3);
-  std::this_thread::sleep_for(100ms);  // anything beyond the last ack per id would show up here
+  auto got = take_at_least(*reader, 9);
+  std::this_thread::sleep_for(100ms);  // anything beyond the nine stages would show up here
   reader->take(got);
-  ASSERT_EQ(got.size(), 3u);
-  std::map<std::uint64_t, msg::AckStage> last;
-  for (const auto& s : got) last[s.data.command_id] = s.data.stage;
-  EXPECT_EQ(last.at(1), msg::AckStage::kCompleted);
-  EXPECT_EQ(last.at(2), msg::AckStage::kFailed);
-  EXPECT_EQ(last.at(3), msg::AckStage::kCompleted);
+  ASSERT_EQ(got.size(), 9u);
+  std::map<std::uint64_t, std::vector<msg::AckStage>> stages;
+  for (const auto& s : got) stages[s.data.command_id].push_back(s.data.stage);
+  using S = msg::AckStage;
+  EXPECT_EQ(stages.at(1), (std::vector{S::kAccepted, S::kExecuting, S::kCompleted}));
+  EXPECT_EQ(stages.at(2), (std::vector{S::kAccepted, S::kExecuting, S::kFailed}));
+  EXPECT_EQ(stages.at(3), (std::vector{S::kAccepted, S::kExecuting, S::kCompleted}));
 }
 
 TEST(CycloneReader, OnDataAvailableCallbackFiresAndTakeWorksInside) {

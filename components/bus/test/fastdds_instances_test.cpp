@@ -95,7 +95,9 @@ msg::CommandAck ack(std::uint64_t id, msg::AckStage stage) {
   return a;
 }
 
-TEST(FastReader, TransientLocalLateJoinerGetsLastAckOfEachCommand) {
+// command_status keeps the last 8 samples per instance: a late joiner gets
+// every stage of every command (a command has at most four).
+TEST(FastReader, TransientLocalLateJoinerGetsEveryStageOfEachCommand) {
   auto health_side = create_participant(fast_config("acks_pub"));
   auto writer = health_side->create_writer(topics::kCommandAck);
   writer->write(ack(1, msg::AckStage::kAccepted));
@@ -108,14 +110,14 @@ TEST(FastReader, TransientLocalLateJoinerGetsLastAckOfEachCommand) {
 
   auto console = create_participant(fast_config("acks_late_console"));
   auto reader = console->create_reader(topics::kCommandAck);
-  const auto got = take_at_least(*reader, 14);
+  const auto got = take_at_least(*reader, 17);
   std::map<std::uint64_t, std::vector<msg::AckStage>> stages;
   for (const auto& s : got) stages[s.data.command_id].push_back(s.data.stage);
   ASSERT_EQ(stages.size(), 14u);
-  EXPECT_EQ(stages[1], std::vector{msg::AckStage::kCompleted});
-  EXPECT_EQ(stages[2], std::vector{msg::AckStage::kRejected});
+  EXPECT_EQ(stages[1], (std::vector{msg::AckStage::kAccepted, msg::AckStage::kExecuting, msg::AckStage::kCompleted}));
+  EXPECT_EQ(stages[2], (std::vector{msg::AckStage::kAccepted, msg::AckStage::kRejected}));
   EXPECT_EQ(stages[14], std::vector{msg::AckStage::kExecuting});
-  EXPECT_EQ(got.size(), 14u);
+  EXPECT_EQ(got.size(), 17u);
 }
 
 TEST(FastReader, CallbackRunsWhenDataArrives) {

@@ -116,9 +116,9 @@ TEST(StatorExcitation, OnsetKeepsTheStatorAtRestThenPlaysTheExcitationFromItsSta
     EXPECT_EQ(delayed->motion(t).position, Vec3::Zero()) << t;
     EXPECT_EQ(delayed->motion(t).acceleration, Vec3::Zero()) << t;
   }
-  for (double dt : {0.0, 0.1, 1.37}) {
-    EXPECT_EQ(delayed->motion(2.5 + dt).acceleration, plain->motion(dt).acceleration) << dt;
-    EXPECT_EQ(delayed->motion(2.5 + dt).position, plain->motion(dt).position) << dt;
+  for (double dt : {0.0, 0.1, 1.37}) {  // (2.5 + dt) - 2.5 is dt only to rounding
+    EXPECT_LT((delayed->motion(2.5 + dt).acceleration - plain->motion(dt).acceleration).norm(), 1e-12) << dt;
+    EXPECT_LT((delayed->motion(2.5 + dt).position - plain->motion(dt).position).norm(), 1e-15) << dt;
   }
 }
 

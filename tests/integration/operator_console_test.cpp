@@ -50,7 +50,15 @@ TEST(OperatorConsole, ScriptedRunCommandsTheModesAndReportsEveryStage) {
   for (const char* stage : {"ACCEPTED", "EXECUTING", "COMPLETED"}) {
     EXPECT_NE(levitate.output.find(stage), std::string::npos) << stage;
   }
-  ASSERT_EQ(console(s.system, {"mode", "isolate"}).exit_code, 0) << s.system.logs();
+  // ISOLATE needs the floater settled; right after LEVITATE completes the
+  // settle hold can restart on a noisy velocity sample (seen once in CI), and
+  // the operator's procedure is then to try again: at most three times.
+  int isolate = 1;
+  for (int attempt = 0; attempt < 3 && isolate != 0; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(1s);
+    isolate = console(s.system, {"mode", "isolate"}).exit_code;
+  }
+  ASSERT_EQ(isolate, 0) << s.system.logs();
 
   const auto status = console(s.system, {"status"});
   EXPECT_EQ(status.exit_code, 0);

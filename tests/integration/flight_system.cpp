@@ -25,14 +25,18 @@ std::vector<std::string> component_args(const FlightSystemSpec& spec, const std:
 }
 
 std::string tail_of(const std::string& path, std::size_t max_bytes) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  const std::string all = s.str();
+  const std::string all = read_text(path);
   return all.size() > max_bytes ? "..." + all.substr(all.size() - max_bytes) : all;
 }
 
 }  // namespace
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 FlightSystem::FlightSystem(FlightSystemSpec spec) : spec_(std::move(spec)) {
   namespace fs = std::filesystem;

@@ -25,6 +25,9 @@ struct FlightSystemSpec {
   double run_for_s = 150.0;                   // every process stops by itself after this
 };
 
+// The whole text of a (log) file; empty when it cannot be read.
+std::string read_text(const std::string& path);
+
 class FlightSystem {
  public:
   // Starts every component in spec.components order. Throws std::runtime_error

@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "system_test_support.hpp"
 
@@ -26,12 +24,10 @@ ConsoleRun console(const FlightSystem& system, std::vector<std::string> args) {
   argv.insert(argv.end(), {"--dds", "fast", "--domain", std::to_string(system.spec().domain)});
   runtime::ChildProcess child({argv, {}, log.string()});
   const auto code = child.wait_for_exit(120s);
-  std::ifstream in(log);
-  std::stringstream out;
-  out << in.rdbuf();
+  const std::string out = read_text(log.string());
   std::filesystem::remove(log);
-  std::printf("$ mvip-ground %s\n%s", args.front().c_str(), out.str().c_str());
-  return {code.value_or(-1), out.str()};
+  std::printf("$ mvip-ground %s\n%s", args.front().c_str(), out.c_str());
+  return {code.value_or(-1), out};
 }
 
 TEST(OperatorConsole, ScriptedRunCommandsTheModesAndReportsEveryStage) {

@@ -7,8 +7,6 @@
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "system_test_support.hpp"
 
@@ -32,12 +30,7 @@ void PrintTo(const ReplayCase& c, std::ostream* os) { *os << c.name; }
 
 std::string tool(const std::string& name) { return runtime::find_executable(MVIP_BUILD_DIR, name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return read_text(p.string()); }
 
 class CrossVendorReplay : public ::testing::TestWithParam<ReplayCase> {
  protected:

@@ -17,6 +17,10 @@ bool below_full_scale(double value, double full_scale) { return std::isfinite(va
 StateEstimator::StateEstimator(const core::PlatformConfig& platform, const StateEstimatorConfig& config)
     : solver_(platform.psd_arms_m), velocity_(config.velocity_cutoff_hz), config_(config),
       accel_limit_mps2_(platform.sensors.accel_range_mps2) {
+  if (!(platform.control.loop_rate_hz > 0.0) || !std::isfinite(platform.control.loop_rate_hz)) {
+    throw std::invalid_argument("StateEstimator: control.loop_rate_hz must be > 0 and finite");
+  }
+  sample_period_s_ = 1.0 / platform.control.loop_rate_hz;
   if (!(config.psd_margin_m >= 0.0) || !std::isfinite(config.psd_margin_m)) {
     throw std::invalid_argument("StateEstimator: psd_margin_m must be >= 0 and finite");
   }
@@ -78,7 +82,10 @@ bool StateEstimator::update(const msg::SensorFrame& frame, msg::StateEstimate& o
   const std::uint16_t valid = frame.valid_mask & range_mask(frame);
   if ((valid & kPsdBits) == kPsdBits) {
     pose_ = solver_.solve_pose(frame.psd).as_vector();
-    velocity_.update(pose_, frame.stamp_ns);
+    // The sample clock is the frame count: the sensors sample every period
+    // whatever the stamps say (in lock-step they are wall time at the
+    // machine's speed, and in real time they carry the bus's jitter).
+    velocity_.update(pose_, static_cast<double>(frame.seq) * sample_period_s_);
     has_good_pose_ = true;
   } else {
     ++counters_.pose_held;  // pose_ and the velocity filter keep their last good values

@@ -13,26 +13,26 @@ VelocityFilter::VelocityFilter(double cutoff_hz) {
   tau_s_ = 1.0 / (2.0 * std::numbers::pi * cutoff_hz);
 }
 
-const core::Vec6& VelocityFilter::update(const core::Vec6& pose, std::uint64_t stamp_ns) {
+const core::Vec6& VelocityFilter::update(const core::Vec6& pose, double sample_time_s) {
   if (!primed_) {
     last_pose_ = pose;
-    last_stamp_ns_ = stamp_ns;
+    last_time_s_ = sample_time_s;
     primed_ = true;
     return velocity_;
   }
-  if (stamp_ns <= last_stamp_ns_) return velocity_;  // no time passed: nothing to differentiate
-  const double dt = static_cast<double>(stamp_ns - last_stamp_ns_) * 1e-9;
+  if (!(sample_time_s > last_time_s_)) return velocity_;  // no time passed: nothing to differentiate
+  const double dt = sample_time_s - last_time_s_;
   const double alpha = dt / (tau_s_ + dt);
   velocity_ += alpha * ((pose - last_pose_) / dt - velocity_);
   last_pose_ = pose;
-  last_stamp_ns_ = stamp_ns;
+  last_time_s_ = sample_time_s;
   return velocity_;
 }
 
 void VelocityFilter::reset() {
   last_pose_.setZero();
   velocity_.setZero();
-  last_stamp_ns_ = 0;
+  last_time_s_ = 0.0;
   primed_ = false;
 }
 

@@ -64,6 +64,26 @@ TEST(StateEstimatorMotion, LostFramesDoNotBiasTheRampVelocity) {
   EXPECT_EQ(est.counters().missed, 2 * est.counters().gaps);
 }
 
+// In lock-step the stamps are wall time at the machine's speed (here half
+// real time, with jitter): the velocity is still the physical one, because
+// the sensors' clock is the frame count, not the stamp.
+TEST(StateEstimatorMotion, VelocityFollowsTheSampleClockNotTheStamps) {
+  const core::PlatformConfig p;
+  StateEstimator est(p);
+  core::Vec6 v0;
+  v0 << 1e-3, 2e-3, -3e-3, -0.01, 0.02, 0.005;
+  msg::StateEstimate out;
+  std::uint64_t stamp = 5'000'000'000ull;
+  for (std::uint64_t k = 0; k < 200; ++k) {
+    auto f = frame_at(p, k + 1, test::off_centre_pose() + v0 * (static_cast<double>(k) * kPeriodNs * 1e-9));
+    stamp += 2 * kPeriodNs + (k % 3) * 170'000;  // slower than real time, uneven
+    f.stamp_ns = stamp;
+    est.update(f, out);
+  }
+  EXPECT_LT((out.velocity - v0).norm(), 1e-9 * v0.norm());
+  EXPECT_EQ(out.stamp_ns, stamp) << "the estimate still carries the frame's stamp";
+}
+
 TEST(StateEstimatorMotion, CarriesSensorSeqStampAndAccelerations) {
   const core::PlatformConfig p;
   StateEstimator est(p);

@@ -16,20 +16,20 @@ TEST(VelocityFilter, RejectsANonPositiveOrNonFiniteCutoff) {
   EXPECT_DOUBLE_EQ(VelocityFilter(100.0).time_constant_s(), 1.0 / (200.0 * std::numbers::pi));
 }
 
-TEST(VelocityFilter, AStampNotAfterThePreviousIsIgnored) {
+TEST(VelocityFilter, ASampleTimeNotAfterThePreviousIsIgnored) {
   VelocityFilter f(100.0);
-  f.update(core::Vec6::Zero(), 1000);
-  const core::Vec6 v1 = f.update(core::Vec6::Constant(1e-6), 501000);
+  f.update(core::Vec6::Zero(), 1e-6);
+  const core::Vec6 v1 = f.update(core::Vec6::Constant(1e-6), 501e-6);
   ASSERT_FALSE(v1.isZero());
-  EXPECT_EQ(f.update(core::Vec6::Constant(5.0), 501000), v1);
-  EXPECT_EQ(f.update(core::Vec6::Constant(5.0), 400000), v1);
+  EXPECT_EQ(f.update(core::Vec6::Constant(5.0), 501e-6), v1);
+  EXPECT_EQ(f.update(core::Vec6::Constant(5.0), 400e-6), v1);
 }
 
 TEST(VelocityFilter, AStepInPositionDecaysBackToZeroVelocity) {
   VelocityFilter f(100.0);
-  f.update(core::Vec6::Zero(), 0);
-  f.update(core::Vec6::Constant(1e-3), 500'000);
-  for (std::uint64_t k = 2; k < 400; ++k) f.update(core::Vec6::Constant(1e-3), k * 500'000);
+  f.update(core::Vec6::Zero(), 0.0);
+  f.update(core::Vec6::Constant(1e-3), 5e-4);
+  for (int k = 2; k < 400; ++k) f.update(core::Vec6::Constant(1e-3), k * 5e-4);
   EXPECT_LT(f.velocity().norm(), 1e-12);
 }
 

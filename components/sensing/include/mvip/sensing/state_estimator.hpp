@@ -74,6 +74,7 @@ class StateEstimator {
   StateEstimatorConfig config_;
   std::array<double, core::kPsdChannels> psd_limit_m_{};
   double accel_limit_mps2_;
+  double sample_period_s_ = 0.0;  // 1 / loop rate: frame seq k was sampled at k periods
   EstimatorCounters counters_;
   bool has_seq_ = false;
   std::uint64_t last_seq_ = 0;

@@ -37,6 +37,7 @@ ControlLaw::ControlLaw(const core::PlatformConfig& platform, const ControlLawCon
       linearisation_(platform),
       setpoints_(config.setpoint),
       sweep_(config.sweep),
+      excitation_(config.excitation, platform.mass_kg, platform.inertia_kgm2),
       config_(validated(config)),
       telemetry_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / config.telemetry_rate_hz))),
       frame_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / platform.control.loop_rate_hz))) {
@@ -97,8 +98,8 @@ core::Pose ControlLaw::setpoint_at(std::uint64_t stamp_ns) {
     sweeping_ = true;
     sweep_start_ns_ = stamp_ns;
   }
-  const double t = stamp_ns > sweep_start_ns_ ? static_cast<double>(stamp_ns - sweep_start_ns_) * 1e-9 : 0.0;
-  return core::Pose::from_vector(base.as_vector() + sweep_.at(t));
+  sweep_t_s_ = stamp_ns > sweep_start_ns_ ? static_cast<double>(stamp_ns - sweep_start_ns_) * 1e-9 : 0.0;
+  return core::Pose::from_vector(base.as_vector() + sweep_.at(sweep_t_s_));
 }
 
 StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t now_ns, msg::WrenchCommand& out) {
@@ -136,6 +137,7 @@ StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t n
     const std::uint64_t frame_ns = estimate.sensor_seq * frame_period_ns_;
     const core::Vec6 virtual_wrench = controller_.step(setpoint_at(frame_ns), measured, accel);
     wrench = linearisation_.command_wrench(virtual_wrench, estimate.pose, estimate.velocity);
+    if (sweeping_) wrench += excitation_.at(sweep_t_s_);  // in the WrenchCommand: the RLS regressor sees it
     outcome = StepOutcome::kCommanded;
     ++counters_.commanded;
   }

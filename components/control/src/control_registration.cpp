@@ -18,6 +18,12 @@ runtime::ComponentRegistration registration() {
                 ->capture_default_str()->check(CLI::NonNegativeNumber);
             app.add_option("--sweep-amplitude-rad", opts->sweep.amplitude_rad, "CALIBRATE sweep amplitude, rotations")
                 ->capture_default_str()->check(CLI::NonNegativeNumber);
+            app.add_option("--calibration-accel", opts->excitation.accel_mps2,
+                           "CALIBRATE wrench chirp amplitude, translations, as acceleration (m/s^2)")
+                ->capture_default_str()->check(CLI::NonNegativeNumber);
+            app.add_option("--calibration-angular-accel", opts->excitation.angular_accel_radps2,
+                           "CALIBRATE wrench chirp amplitude, rotations, as angular acceleration (rad/s^2)")
+                ->capture_default_str()->check(CLI::NonNegativeNumber);
             app.add_option_function<std::string>(
                    "--setpoint", [opts](const std::string& spec) {
                      const double start_s = opts->setpoint.start_s;  // whatever order the options came in

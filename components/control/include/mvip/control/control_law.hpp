@@ -17,6 +17,7 @@
 #include <string>
 
 #include "mvip/bus/messages.hpp"
+#include "mvip/control/calibration_excitation.hpp"
 #include "mvip/control/calibration_sweep.hpp"
 #include "mvip/control/setpoint_program.hpp"
 #include "mvip/core/feedback_linearisation.hpp"
@@ -34,6 +35,7 @@ struct ControlLawConfig {
   double max_rectification_condition = 100.0;  // cond(R_rt) above this is refused
   std::uint64_t restart_window = 2000;   // seq drop (estimates) taken as a sensing restart
   SweepConfig sweep{};                   // CALIBRATE setpoint
+  ExcitationConfig excitation{};         // CALIBRATE wrench chirp on top of it
   SetpointSpec setpoint{};               // ISOLATE setpoint program (centre by default)
 };
 
@@ -100,6 +102,7 @@ class ControlLaw {
   core::FeedbackLinearisation linearisation_;
   SetpointProgram setpoints_;
   CalibrationSweep sweep_;
+  CalibrationExcitation excitation_;
   ControlLawConfig config_;
   std::uint64_t telemetry_period_ns_;
   std::uint64_t frame_period_ns_;  // one sensor frame: the setpoints' clock
@@ -109,6 +112,7 @@ class ControlLaw {
   std::uint8_t coil_mask_ = 0xFF;
   bool armed_ = false;  // loops reset since the last locked step
   std::uint64_t sweep_start_ns_ = 0;
+  double sweep_t_s_ = 0.0;  // time into the CALIBRATE run of the current step
   bool sweeping_ = false;
 
   bool have_seq_ = false;

@@ -10,16 +10,21 @@ target_link_libraries(mvip_integration_support PUBLIC mvip_ground_link mvip_runt
 target_compile_definitions(mvip_integration_support PUBLIC MVIP_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 file(GLOB MVIP_IT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/replay_test\\.cpp$")
+list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/(replay|calibration)_test\\.cpp$")
 mvip_add_test(NAME mvip_integration_tests SOURCES ${MVIP_IT_TESTS} LIBS mvip_integration_support
               LABELS integration TIMEOUT 240 SERIAL)
 # The cross-vendor replay tests are interop tests too (label interop, names
 # containing "Replay"): a live run recorded on one stack, replayed on the other.
 mvip_add_test(NAME mvip_replay_tests SOURCES replay_test.cpp LIBS mvip_integration_support
               LABELS "integration;interop" TIMEOUT 240 SERIAL)
+# CALIBRATE runs for about 30 s of platform time, plus the modes around it:
+# its own binary, so its longer bound does not loosen the others'.
+mvip_add_test(NAME mvip_calibration_system_tests SOURCES calibration_test.cpp LIBS mvip_integration_support
+              LABELS integration TIMEOUT 480 SERIAL)
 set(MVIP_SYSTEM_EXECUTABLES mvip-ground mvip-record mvip-replay mvip-archive mvip-plant mvip-sensing mvip-control
     mvip-allocation mvip-health mvip-calibration)
 if(MVIP_BUILD_TESTS)
   add_dependencies(mvip_integration_tests ${MVIP_SYSTEM_EXECUTABLES})
   add_dependencies(mvip_replay_tests ${MVIP_SYSTEM_EXECUTABLES})
+  add_dependencies(mvip_calibration_system_tests ${MVIP_SYSTEM_EXECUTABLES})
 endif()

@@ -36,8 +36,18 @@ struct RunningSystem {
   }
 
   // True once the command completed; a failure message with the logs otherwise.
+  // Health refuses LEVITATE until it has heard the loop's streams itself; on a
+  // loaded machine its discovery can finish seconds after the probe's (Fast
+  // DDS repairs missed announcements every 3 s), so that refusal is retried
+  // for up to 10 s, as an operator would.
   ::testing::AssertionResult completes(msg::Mode mode, std::chrono::milliseconds wait = 60s) {
-    const auto outcome = command(mode, wait);
+    auto outcome = command(mode, wait);
+    for (int retry = 0; retry < 20 && outcome.final_stage == msg::AckStage::kRejected &&
+                        outcome.reason.find("flight loop is not running") != std::string::npos;
+         ++retry) {
+      std::this_thread::sleep_for(500ms);
+      outcome = command(mode, wait);
+    }
     if (outcome.final_stage == msg::AckStage::kCompleted && !outcome.timed_out) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << msg::to_string(mode) << " did not complete ("
                                          << (outcome.timed_out ? "no final ack" : msg::to_string(outcome.final_stage))

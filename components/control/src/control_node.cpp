@@ -14,9 +14,11 @@ std::uint64_t loop_period_ns(const core::PlatformConfig& p) {
 
 }  // namespace
 
-ControlNode::ControlNode(const runtime::NodeContext& ctx, const ControlLawConfig& config)
+ControlNode::ControlNode(const runtime::NodeContext& ctx, const ControlLawConfig& config,
+                         const SupervisorWatchConfig& supervisor)
     : name_(ctx.instance_name),
       law_(ctx.platform, config),
+      supervisor_(supervisor),
       loop_(loop_period_ns(ctx.platform)),
       command_writer_(ctx.participant.create_writer(bus::topics::kWrenchCommand)),
       telemetry_writer_(ctx.participant.create_writer(bus::topics::kPlatformTelemetry)),
@@ -63,6 +65,7 @@ void ControlNode::process_pending_mode_states() {
       spdlog::info("{}: mode {}", name_, msg::to_string(state.mode));
     }
     law_.set_mode_state(state);
+    supervisor_.heard(state, runtime::monotonic_ns());
   }
 }
 
@@ -96,8 +99,14 @@ void ControlNode::apply_latest_currents() {
 
 void ControlNode::housekeeping(std::uint64_t now_ns) {
   std::lock_guard lock(mutex_);
+  if (const auto locked = supervisor_.check(now_ns)) {
+    spdlog::error("{}: no ModeState for {:.0f} ms: mode manager lost, EMERGENCY_LOCKED (zero wrench)", name_,
+                  supervisor_.silence_ms());
+    law_.set_mode_state(*locked);
+  }
   const auto assessment = law_.assess();
   health_.set_state(assessment.state, assessment.detail);
+  if (supervisor_.silent()) health_.set_state(msg::ComponentState::kDegraded, "supervisor silent: EMERGENCY_LOCKED");
   health_.set_mode(law_.mode());
   health_.set_coil_health(law_.coil_health_mask());
   loop_snapshot_ = loop_.snapshot();

@@ -7,8 +7,12 @@ namespace mvip::control {
 
 runtime::ComponentRegistration registration() {
   auto opts = std::make_shared<ControlLawConfig>();
+  auto supervisor = std::make_shared<SupervisorWatchConfig>();
   return {"control",
-          [opts](CLI::App& app) {
+          [opts, supervisor](CLI::App& app) {
+            app.add_option("--supervisor-silence-ms", supervisor->silence_ms,
+                           "no ModeState this long: the mode manager is lost, EMERGENCY_LOCKED")
+                ->capture_default_str()->check(CLI::Range(1.0, 600000.0));
             app.add_option("--telemetry-rate-hz", opts->telemetry_rate_hz, "PlatformTelemetry rate")
                 ->capture_default_str()->check(CLI::PositiveNumber);
             app.add_option("--max-rectification-condition", opts->max_rectification_condition,
@@ -42,7 +46,9 @@ runtime::ComponentRegistration registration() {
             app.add_option("--setpoint-start-s", opts->setpoint.start_s, "the program starts this long after ISOLATE begins")
                 ->capture_default_str()->check(CLI::NonNegativeNumber);
           },
-          [opts](const runtime::NodeContext& ctx) { return std::make_unique<ControlNode>(ctx, *opts); },
+          [opts, supervisor](const runtime::NodeContext& ctx) {
+            return std::make_unique<ControlNode>(ctx, *opts, *supervisor);
+          },
           {}};
 }
 

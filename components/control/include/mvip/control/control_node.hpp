@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mvip/control/control_law.hpp"
+#include "mvip/control/supervisor_watch.hpp"
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/loop_statistics.hpp"
 #include "mvip/runtime/resend_answer.hpp"
@@ -22,7 +23,8 @@ namespace mvip::control {
 
 class ControlNode : public runtime::Node {
  public:
-  ControlNode(const runtime::NodeContext& context, const ControlLawConfig& config = {});
+  ControlNode(const runtime::NodeContext& context, const ControlLawConfig& config = {},
+              const SupervisorWatchConfig& supervisor = {});
 
   const std::string& name() const override { return name_; }
   void housekeeping(std::uint64_t now_ns) override;
@@ -40,6 +42,7 @@ class ControlNode : public runtime::Node {
   std::string name_;
   std::mutex mutex_;
   ControlLaw law_;
+  SupervisorWatch supervisor_;  // no ModeState for a while: EMERGENCY_LOCKED (guarded by mutex_)
   runtime::LoopStatisticsTracker loop_;
   msg::LoopStatistics loop_snapshot_;  // refreshed by housekeeping()
   std::vector<msg::StateEstimate> estimates_;

@@ -3,6 +3,8 @@
 # simulation), computer B runs health and calibration, the ground station
 # runs the console. Addresses are examples: use your bus's (docs/deployment.md).
 #   on A: mvip-launch two-computers.yaml --computer obc-a   (likewise obc-b)
+#   on the ground station: mvip-launch two-computers.yaml --computer ground --dds-config-only --run-dir DIR,
+#   then mvip-ground with MVIP_FASTDDS_PROFILE=DIR/ground-fastdds.xml
 name: two-computers
 computers:
   - {name: obc-a, interface: eth0, address: 10.42.0.1}

@@ -19,3 +19,4 @@ target_compile_definitions(mvip-launch PRIVATE MVIP_BUILD_DIR="${CMAKE_BINARY_DI
 mvip_add_test(NAME mvip_deployment_tests SOURCES test/descriptor_test.cpp test/plan_test.cpp test/supervisor_test.cpp
               LIBS mvip_deployment LABELS unit TIMEOUT 30)
 target_compile_definitions(mvip_deployment_tests PRIVATE MVIP_DEPLOYMENT_DIR="${MVIP_DEPLOYMENT_DIR}")
+add_subdirectory(integration)

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   app.add_option("--grace-ms", o.grace_ms, "on shutdown, time each process has after SIGTERM before SIGKILL")
       ->capture_default_str();
   app.add_flag("--dry-run", o.dry_run, "print the plan and exit");
+  app.add_flag("--dds-config-only", o.dds_config_only,
+               "write the computer's DDS configuration (e.g. for a ground console) to --run-dir, print the paths, exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -81,6 +81,22 @@ int supervise(LaunchPlan plan, const LaunchOptions& o, const std::string& run_di
   return 0;
 }
 
+// Only the computer's own files (a co-located process's are per process).
+int write_dds_config(const LaunchPlan& plan, const LaunchOptions& o) {
+  int written = 0;
+  for (const auto& f : plan.files) {
+    if (f.path.find("-colocated.xml") != std::string::npos) continue;
+    std::ofstream(f.path) << f.content;
+    std::cout << f.path << std::endl;
+    ++written;
+  }
+  if (written == 0) {
+    std::cerr << "mvip-launch: computer '" << o.computer.value_or("") << "' is on loopback: use " MVIP_DDS_CONFIG_DIR
+              << "/fastdds-loopback.xml (the default)" << std::endl;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int launch(const LaunchOptions& o) {
@@ -89,9 +105,10 @@ int launch(const LaunchOptions& o) {
   try {
     const auto descriptor = load_descriptor(o.descriptor);
     run_dir = o.dry_run ? (o.run_dir.empty() ? "RUN_DIR" : o.run_dir) : make_run_dir(o.run_dir);
-    PlanOptions po{o.computer, o.domain, o.run_for_s, run_dir, MVIP_DDS_CONFIG_DIR, [&](const std::string& exe) {
-                     return o.dry_run ? exe : runtime::find_executable(o.build_dir, exe);
-                   }};
+    const bool only_plan = o.dry_run || o.dds_config_only;
+    PlanOptions po{o.computer, o.domain, o.run_for_s, run_dir, MVIP_DDS_CONFIG_DIR,
+                   [&](const std::string& exe) { return only_plan ? exe : runtime::find_executable(o.build_dir, exe); },
+                   o.dds_config_only};
     plan = build_plan(descriptor, po);
   } catch (const std::exception& e) {
     std::cerr << "mvip-launch: " << e.what() << std::endl;
@@ -101,6 +118,7 @@ int launch(const LaunchOptions& o) {
     std::cout << describe(plan);
     return 0;
   }
+  if (o.dds_config_only) return write_dds_config(plan, o);
   say("run directory " + run_dir + " (logs, DDS configuration, status.json)");
   return supervise(std::move(plan), o, run_dir);
 }

@@ -104,7 +104,7 @@ LaunchPlan build_plan(const Descriptor& d, const PlanOptions& o) {
     const auto& computer = d.computer(d.partition(spec.partition).computer);
     if (spec.components.size() > 1) use_colocation_profile(plan.processes.back(), computer, peers, o, plan);
   }
-  if (plan.processes.empty()) {
+  if (plan.processes.empty() && !o.dds_config_only) {
     throw DescriptorError(d.source + ": computer '" + o.computer.value_or("") + "' hosts no process");
   }
   return plan;

@@ -54,6 +54,29 @@ TEST(Plan, SingleHostRunsEverythingAndLoopbackUsesShippedFiles) {
   EXPECT_EQ(build_plan(two_computers(), options(std::nullopt)).processes.size(), 2u);
 }
 
+TEST(Plan, AComputerWithoutProcessesGetsOnlyItsDdsFilesWhenAskedFor) {
+  auto d = parse_descriptor(R"(name: g
+computers: [{name: a, interface: veth-a, address: 10.9.0.1}, {name: ground, interface: veth-g, address: 10.9.0.3}]
+partitions: [{name: pa, computer: a}]
+processes: [{name: health, partition: pa, component: health}]
+)", "g.yaml");
+  try {
+    build_plan(d, options("ground"));
+    FAIL() << "a computer without processes was accepted";
+  } catch (const DescriptorError& e) {
+    EXPECT_NE(std::string(e.what()).find("computer 'ground' hosts no process"), std::string::npos) << e.what();
+  }
+  auto o = options("ground");
+  o.dds_config_only = true;
+  const auto plan = build_plan(d, o);
+  EXPECT_TRUE(plan.processes.empty());
+  ASSERT_EQ(plan.files.size(), 2u);
+  EXPECT_EQ(plan.files[0].path, "/run/ground-fastdds.xml");
+  EXPECT_NE(plan.files[0].content.find("<interfaceWhiteList><address>10.9.0.3</address>"), std::string::npos);
+  EXPECT_NE(plan.files[0].content.find("<address>10.9.0.1</address>"), std::string::npos);  // peer a
+  EXPECT_EQ(plan.files[1].path, "/run/ground-cyclonedds.xml");
+}
+
 TEST(Plan, UnknownComputerIsRefused) {
   EXPECT_THROW(build_plan(two_computers(), options("c")), DescriptorError);
 }

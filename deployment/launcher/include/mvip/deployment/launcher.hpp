@@ -20,6 +20,9 @@ struct LaunchOptions {
   std::string build_dir;   // where mvip-* executables are found
   unsigned grace_ms = 3000;
   bool dry_run = false;
+  // Write the chosen computer's DDS configuration to run_dir and exit: what
+  // a ground console (or any tool) on that computer points MVIP_FASTDDS_PROFILE at.
+  bool dds_config_only = false;
 };
 
 // Exit codes: 0 stopped cleanly (signal, or every process exited 0), 1 a

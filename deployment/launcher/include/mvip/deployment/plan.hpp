@@ -46,9 +46,11 @@ struct PlanOptions {
   std::string loopback_dds_dir;         // deployment/dds
   // "mvip-sensing" -> its path; throws when missing.
   std::function<std::string(const std::string&)> locate;
+  bool dds_config_only = false;  // a computer that hosts no process (a ground station) is no error
 };
 
-// Throws DescriptorError for an unknown computer or one that hosts nothing.
+// Throws DescriptorError for an unknown computer, or one that hosts nothing
+// (unless dds_config_only).
 LaunchPlan build_plan(const Descriptor& descriptor, const PlanOptions& options);
 
 // Human-readable plan, one block per process (`mvip-launch --dry-run`).

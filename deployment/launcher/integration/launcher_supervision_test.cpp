@@ -74,16 +74,21 @@ TEST_P(LauncherSignal, StopsEveryProcessAndItsGroup) {
 INSTANTIATE_TEST_SUITE_P(Signals, LauncherSignal, ::testing::Values(SIGTERM, SIGINT),
                          [](const auto& info) { return std::string(info.param == SIGTERM ? "SIGTERM" : "SIGINT"); });
 
-// HealthStatus.heartbeat of `component` as mvip-ground status --json hears it; -1 if not heard.
-long long heartbeat_on_bus(int domain, const std::string& component) {
+// The HealthStatus of `component` as mvip-ground status --json hears it; null if not heard.
+json health_on_bus(int domain, const std::string& component) {
   const auto r = run_tool({build_executable("mvip-ground"), "status", "--json", "--listen", "3", "--domain",
                            std::to_string(domain)}, 20s);
   const auto j = json::parse(r.output.substr(std::min(r.output.find('{'), r.output.size())), nullptr, false);
-  if (!j.is_object()) return -1;
+  if (!j.is_object()) return nullptr;
   for (const auto& c : j["components"]) {
-    if (c["name"] == component) return c["heartbeat"].get<long long>();
+    if (c["name"] == component) return c;
   }
-  return -1;
+  return nullptr;
+}
+
+long long heartbeat_on_bus(int domain, const std::string& component) {
+  const json c = health_on_bus(domain, component);
+  return c.is_object() ? c["heartbeat"].get<long long>() : -1;
 }
 
 TEST(LauncherRestart, RestartsAKilledProcessCountsItAndGivesUpAtTheLimit) {
@@ -107,11 +112,15 @@ TEST(LauncherRestart, RestartsAKilledProcessCountsItAndGivesUpAtTheLimit) {
     EXPECT_NE(launch.output().find("allocation exited with 137: restarting in 300 ms (restart " +
                                    std::to_string(restart) + " of 2)"), std::string::npos) << launch.output();
   }
-  // On the bus, a restart is a new HealthStatus writer whose heartbeat counts from 0 again.
-  const long long beats_after = heartbeat_on_bus(kDomain, "allocation");
-  std::printf("  allocation heartbeat on the bus: %lld before, %lld after 2 restarts\n", beats_before, beats_after);
-  EXPECT_GE(beats_after, 0) << "the restarted allocation is not heard";
+  // On the bus, a restart is a new HealthStatus writer whose heartbeat counts
+  // from 0 again, and whose detail carries the launcher's restart count.
+  const json after = health_on_bus(kDomain, "allocation");
+  ASSERT_TRUE(after.is_object()) << "the restarted allocation is not heard";
+  const long long beats_after = after["heartbeat"].get<long long>();
+  std::printf("  allocation on the bus: heartbeat %lld before, %lld after 2 restarts; detail '%s'\n", beats_before,
+              beats_after, after["detail"].get<std::string>().c_str());
   EXPECT_LT(beats_after, beats_before);
+  EXPECT_NE(after["detail"].get<std::string>().find("[restart 2]"), std::string::npos) << after.dump();
 
   ASSERT_EQ(::kill((*current)["pid"].get<pid_t>(), SIGKILL), 0);
   const auto given_up = launch.wait_for("allocation", [](const json& p) { return p["state"] == "gave-up"; }, 10s);

@@ -28,9 +28,14 @@ void Supervisor::start() {
   for (std::size_t i = 0; i < plans_.size(); ++i) launch(i);
 }
 
+// A restarted process is told its restart count (MVIP_RESTART_COUNT), which
+// runtime::HealthReporter puts into every HealthStatus it sends: the restart
+// is visible on the bus, to health and the ground, not only in status.json.
 void Supervisor::launch(std::size_t i) {
   try {
-    processes_[i] = factory_(plans_[i]);
+    ProcessPlan plan = plans_[i];
+    if (status_[i].restarts > 0) plan.env.emplace_back("MVIP_RESTART_COUNT", std::to_string(status_[i].restarts));
+    processes_[i] = factory_(plan);
     status_[i].state = ProcessState::kRunning;
     status_[i].pid = processes_[i]->pid();
     report_("started " + plans_[i].name + " (pid " + std::to_string(status_[i].pid) + ")");

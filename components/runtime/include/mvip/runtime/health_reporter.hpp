@@ -11,6 +11,12 @@
 
 namespace mvip::runtime {
 
+// The launcher's restart count of this process (MVIP_RESTART_COUNT; 0 when
+// unset or not a number).
+std::uint32_t restart_count_from_environment();
+
+// A process restarted by the launcher says so in every report: its detail
+// ends in " [restart N]" (docs/deployment.md, "Supervision").
 class HealthReporter {
  public:
   HealthReporter(bus::Participant& participant, std::string component_name,
@@ -38,6 +44,7 @@ class HealthReporter {
   std::uint64_t period_ns_;
   std::uint64_t last_sent_ns_ = 0;
   bool changed_ = true;
+  std::string restart_note_;  // " [restart N]" or empty
 };
 
 }  // namespace mvip::runtime

@@ -3,3 +3,4 @@
 add_subdirectory(interop)
 add_subdirectory(latency)
 add_subdirectory(integration)
+add_subdirectory(verification)

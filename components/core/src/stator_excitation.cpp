@@ -231,6 +231,24 @@ struct SpecFields {
     return v;
   }
 
+  // "f1,f2,...": each a finite number (positivity is the constructor's check).
+  std::vector<double> frequency_list(std::size_t i) const {
+    std::vector<double> out;
+    const std::string& f = fields[i];
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = f.find(',', start);
+      const SpecFields one{spec, {f.substr(start, comma == std::string::npos ? comma : comma - start)}};
+      try {
+        out.push_back(one.number(0, "frequency"));
+      } catch (const std::invalid_argument&) {
+        fail("frequency " + std::to_string(out.size() + 1) + " '" + one.fields[0] + "' is not a finite number");
+      }
+      if (comma == std::string::npos) return out;
+      start = comma + 1;
+    }
+  }
+
   std::uint64_t seed(std::size_t i) const {
     const std::string& f = fields[i];
     std::uint64_t v = 0;
@@ -314,7 +332,14 @@ std::unique_ptr<StatorExcitation> make_excitation(std::string_view spec) {
                                                 seed);
     });
   }
-  s.fail("unknown kind '" + kind + "' (expected none, sine, sweep, worst-case, impulse, random)");
+  if (kind == "tones") {
+    s.expect_count(5, 5, "tones:<axis>:<max_displacement_m>:<max_accel_mps2>:<f1>,<f2>,...");
+    return build(s, [&] {
+      return std::make_unique<MultiToneExcitation>(s.axis(1), s.number(2, "max_displacement_m"),
+                                                   s.number(3, "max_accel_mps2"), s.frequency_list(4));
+    });
+  }
+  s.fail("unknown kind '" + kind + "' (expected none, sine, sweep, worst-case, impulse, random, tones)");
 }
 
 }  // namespace mvip::core

@@ -106,6 +106,33 @@ class RandomExcitation final : public StatorExcitation {
   double tone_amplitude_;
 };
 
+// Several sines at once along one axis, for measuring many transmissibility
+// points in one dwell (each read by lock-in; the loop is linear, so they
+// superpose). Tone k has acceleration amplitude
+//   A_k = min(max_accel, max_displacement * (2 pi f_k)^2 / n)
+// so the displacements of all n tones together stay within max_displacement,
+// and fixed Schroeder phases -pi k (k-1) / n to keep the crest factor low.
+// Position starts at 0 (its t = 0 value is subtracted), so an onset does not
+// step it. Frequencies are used as given: a caller that wants orthogonal
+// lock-in windows snaps them to multiples of 1 / record length.
+class MultiToneExcitation final : public StatorExcitation {
+ public:
+  static constexpr std::size_t kMaxTones = 64;  // each costs a sin+cos per call
+  MultiToneExcitation(Axis axis, double max_displacement_m, double max_accel_mps2,
+                      std::vector<double> frequencies_hz);
+  StatorMotion motion(double t) const override;
+  std::string describe() const override;
+  // Acceleration amplitude of each tone (m/s^2), in the order given.
+  const std::vector<double>& amplitudes() const { return amplitude_; }
+
+ private:
+  Axis axis_;
+  double max_displacement_;
+  double max_accel_;
+  std::vector<double> frequency_, omega_, phase_, amplitude_;
+  double position_at_zero_ = 0.0;
+};
+
 // Another excitation that starts at onset_s: the stator rests until then and
 // moves as `inner` at (t - onset_s) after, so an operator can levitate and
 // settle before the disturbance arrives. Position is continuous at the
@@ -131,6 +158,7 @@ std::unique_ptr<StatorExcitation> worst_case_excitation(Axis axis);
 //   worst-case[:<axis>]                              (axis defaults to x)
 //   impulse:<axis>:<peak m/s^2>:<interval s>[:<width s>]  (width defaults to 0.1)
 //   random:<axis>:<rms m/s^2>:<f_lo Hz>:<f_hi Hz>[:<seed>] (seed defaults to 1)
+//   tones:<axis>:<max displacement m>:<max accel m/s^2>:<f1>,<f2>,...  (MultiToneExcitation)
 // Any of them may end in @<onset s> (e.g. sine:x:0.98:3@5): a DelayedExcitation.
 // <axis> is x, y or z. Throws std::invalid_argument naming the bad field.
 std::unique_ptr<StatorExcitation> make_excitation(std::string_view spec);

@@ -30,11 +30,13 @@ runtime::ComponentRegistration registration() {
                 ->capture_default_str()->check(CLI::NonNegativeNumber);
             app.add_option_function<std::string>(
                    "--setpoint", [opts](const std::string& spec) {
-                     const double start_s = opts->setpoint.start_s;  // whatever order the options came in
+                     const SetpointSpec before = opts->setpoint;  // whatever order the options came in
                      opts->setpoint = parse_setpoint_spec(spec);
-                     opts->setpoint.start_s = start_s;
+                     opts->setpoint.start_s = before.start_s;
+                     opts->setpoint.start_at_s = before.start_at_s;
                    },
-                   "ISOLATE setpoint: centre, offset:<x>,<y>,<z>[,<rx>,<ry>,<rz>] or circle:<diameter m>:<period s>")
+                   "ISOLATE setpoint: centre, offset:<x>,<y>,<z>[,<rx>,<ry>,<rz>], step:<x>,<y>,<z>[,...] or "
+                   "circle:<diameter m>:<period s>")
                 ->check([](const std::string& spec) {
                   try {
                     parse_setpoint_spec(spec);
@@ -45,6 +47,10 @@ runtime::ComponentRegistration registration() {
                 });
             app.add_option("--setpoint-start-s", opts->setpoint.start_s, "the program starts this long after ISOLATE begins")
                 ->capture_default_str()->check(CLI::NonNegativeNumber);
+            app.add_option_function<double>(
+                   "--setpoint-start-at-s", [opts](double t) { opts->setpoint.start_at_s = t; },
+                   "the program starts at this platform time (frame / loop rate) instead, once in ISOLATE")
+                ->check(CLI::NonNegativeNumber);
           },
           [opts, supervisor](const runtime::NodeContext& ctx) {
             return std::make_unique<ControlNode>(ctx, *opts, *supervisor);

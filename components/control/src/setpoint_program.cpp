@@ -33,13 +33,13 @@ SetpointSpec parse_setpoint_spec(const std::string& spec) {
   const auto fields = split(spec, ':');
   const std::string kind = fields.empty() ? "" : fields[0];
   if (kind == "centre" && fields.size() == 1) return out;
-  if (kind == "offset" && fields.size() == 2) {
+  if ((kind == "offset" || kind == "step") && fields.size() == 2) {
     const auto values = split(fields[1], ',');
     if (values.size() != 3 && values.size() != 6) {
-      throw std::invalid_argument("setpoint '" + spec + "': offset needs 3 (x,y,z) or 6 values");
+      throw std::invalid_argument("setpoint '" + spec + "': " + kind + " needs 3 (x,y,z) or 6 values");
     }
-    out.kind = SetpointSpec::Kind::kOffset;
-    for (std::size_t i = 0; i < values.size(); ++i) out.offset(static_cast<int>(i)) = number(values[i], "offset", spec);
+    out.kind = kind == "step" ? SetpointSpec::Kind::kStep : SetpointSpec::Kind::kOffset;
+    for (std::size_t i = 0; i < values.size(); ++i) out.offset(static_cast<int>(i)) = number(values[i], kind, spec);
     return out;
   }
   if (kind == "circle" && fields.size() == 3) {
@@ -51,20 +51,25 @@ SetpointSpec parse_setpoint_spec(const std::string& spec) {
     return out;
   }
   throw std::invalid_argument("setpoint '" + spec +
-                              "': expected centre, offset:<x>,<y>,<z>[,<rx>,<ry>,<rz>] or circle:<diameter m>:<period s>");
+                              "': expected centre, offset:<x>,<y>,<z>[,<rx>,<ry>,<rz>], step:<x>,<y>,<z>[,<rx>,<ry>,<rz>] "
+                              "or circle:<diameter m>:<period s>");
 }
 
 SetpointProgram::SetpointProgram(const SetpointSpec& spec) : spec_(spec) {
   if (!(spec.start_s >= 0.0) || !std::isfinite(spec.start_s)) throw std::invalid_argument("SetpointSpec: start_s must be >= 0");
   if (!(spec.ramp_s >= 0.0) || !std::isfinite(spec.ramp_s)) throw std::invalid_argument("SetpointSpec: ramp_s must be >= 0");
   if (!spec.offset.allFinite()) throw std::invalid_argument("SetpointSpec: offset is not finite");
+  if (spec.start_at_s && !(std::isfinite(*spec.start_at_s) && *spec.start_at_s >= 0.0)) {
+    throw std::invalid_argument("SetpointSpec: start_at_s must be >= 0");
+  }
 }
 
 core::Pose SetpointProgram::at(msg::Mode mode, double t_s) {
   const bool isolating = mode == msg::Mode::kIsolate;
   if (isolating && !in_isolate_) enter_isolate(t_s);
   if (!isolating && in_isolate_) leave_isolate(t_s);
-  if (in_isolate_ && !started_ && t_s >= enter_s_ + spec_.start_s) start(t_s);
+  const double start_s = spec_.start_at_s ? *spec_.start_at_s : enter_s_ + spec_.start_s;
+  if (in_isolate_ && !started_ && t_s >= start_s) start(t_s);
   if (pending_circle_s_ && t_s >= *pending_circle_s_) {
     trajectory_.circle(spec_.diameter_m / 2.0, spec_.period_s, *pending_circle_s_);
     pending_circle_s_.reset();
@@ -83,6 +88,7 @@ void SetpointProgram::enter_isolate(double t_s) {
 void SetpointProgram::start(double t_s) {
   started_ = true;
   if (spec_.kind == SetpointSpec::Kind::kOffset) trajectory_.ramp(spec_.offset, t_s, spec_.ramp_s);
+  if (spec_.kind == SetpointSpec::Kind::kStep) trajectory_.ramp(spec_.offset, t_s, 0.0);
   if (spec_.kind != SetpointSpec::Kind::kCircle) return;
   core::Vec6 rim = core::Vec6::Zero();
   rim(core::kX) = spec_.diameter_m / 2.0;

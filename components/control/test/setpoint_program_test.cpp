@@ -94,3 +94,40 @@ TEST(ControlLawSetpoints, FollowTheFrameCountNotTheStamps) {
 
 }  // namespace
 }  // namespace mvip::control
+
+namespace mvip::control {
+namespace {
+
+TEST(SetpointProgramStep, JumpsToTheOffsetWithoutARampAndNamesBadValues) {
+  SetpointProgram p(parse_setpoint_spec("step:0.0005,0,0"));
+  p.at(msg::Mode::kIsolate, 10.0);
+  EXPECT_EQ(p.at(msg::Mode::kIsolate, 11.9995).position.x(), 0.0);
+  EXPECT_EQ(p.at(msg::Mode::kIsolate, 12.0).position.x(), 0.0005) << "a true step at the start";
+  EXPECT_EQ(p.at(msg::Mode::kLocking, 20.0).position.x(), 0.0005) << "no step on leaving";
+  EXPECT_NEAR(p.at(msg::Mode::kLocking, 20.5).position.x(), 0.00025, 1e-12) << "leaving still ramps back";
+  try {
+    parse_setpoint_spec("step:1,2");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("step needs 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SetpointProgramStartAt, StartsAtThePlatformTimeWhateverWhenIsolateBegan) {
+  SetpointSpec spec = parse_setpoint_spec("step:0,0.001,0");
+  spec.start_at_s = 15.0;
+  SetpointProgram early(spec), late(spec);
+  early.at(msg::Mode::kIsolate, 9.0);
+  late.at(msg::Mode::kIsolate, 13.5);
+  for (auto* p : {&early, &late}) {
+    EXPECT_EQ(p->at(msg::Mode::kIsolate, 14.9995).position.y(), 0.0);
+    EXPECT_EQ(p->at(msg::Mode::kIsolate, 15.0).position.y(), 0.001);
+  }
+  SetpointProgram not_isolating(spec);
+  EXPECT_EQ(not_isolating.at(msg::Mode::kLevitate, 16.0).position.y(), 0.0) << "only in ISOLATE";
+  spec.start_at_s = -1.0;
+  EXPECT_THROW(SetpointProgram{spec}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mvip::control

@@ -4,10 +4,14 @@
 # and two at once on a 2-core machine would only measure the scheduler.
 file(GLOB MVIP_IT_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER MVIP_IT_SUPPORT EXCLUDE REGEX "_test\\.cpp$")
-add_library(mvip_integration_support STATIC ${MVIP_IT_SUPPORT})
-target_include_directories(mvip_integration_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mvip_integration_support PUBLIC mvip_ground_link mvip_runtime mvip_core GTest::gtest)
-target_compile_definitions(mvip_integration_support PUBLIC MVIP_BUILD_DIR="${CMAKE_BINARY_DIR}")
+# FlightSystem and PlatformProbe are free of gtest (mvip-verify uses them too);
+# mvip_integration_support adds gtest for system_test_support.hpp.
+add_library(mvip_system_harness STATIC ${MVIP_IT_SUPPORT})
+target_include_directories(mvip_system_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvip_system_harness PUBLIC mvip_ground_link mvip_runtime mvip_core)
+target_compile_definitions(mvip_system_harness PUBLIC MVIP_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_library(mvip_integration_support INTERFACE)
+target_link_libraries(mvip_integration_support INTERFACE mvip_system_harness GTest::gtest)
 
 file(GLOB MVIP_IT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/(replay|calibration)_test\\.cpp$")

@@ -21,6 +21,9 @@ std::vector<std::string> component_args(const FlightSystemSpec& spec, const std:
     args.insert(args.end(), {"--pacing", spec.pacing});
     args.insert(args.end(), spec.plant_args.begin(), spec.plant_args.end());
   }
+  if (const auto more = spec.args.find(component); more != spec.args.end()) {
+    args.insert(args.end(), more->second.begin(), more->second.end());
+  }
   return args;
 }
 

@@ -21,6 +21,7 @@ struct FlightSystemSpec {
   std::map<std::string, std::string> stacks;  // component -> fast|cyclone, overriding the default
   std::string pacing = "lockstep";            // the plant's --pacing
   std::vector<std::string> plant_args;        // e.g. --excitation, --fault
+  std::map<std::string, std::vector<std::string>> args;  // more arguments per component, e.g. control --setpoint
   std::vector<std::string> components = {"health", "allocation", "control", "sensing", "calibration", "plant"};
   double run_for_s = 150.0;                   // every process stops by itself after this
 };

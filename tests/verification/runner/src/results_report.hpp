@@ -1,0 +1,32 @@
+// docs/results.md from a campaign's result: provenance, the headline bounds,
+// every scenario's section (figure beside the paper's value, met or not),
+// the runs with their wall times, and how to reproduce it. Built with the
+// analysis library's ReportBuilder; every number comes from the result.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "campaign.hpp"
+#include "mvip/verification/bounds.hpp"
+#include "mvip/verification/report.hpp"
+
+namespace mvip::verification {
+
+struct BoundVerdict {
+  std::vector<std::string> lines;  // one PASS/FAIL line per bound
+  bool all_pass = true;
+};
+
+// Every headline that has a bound is checked; a headline without one is listed as such.
+BoundVerdict check_headlines(const Bounds& bounds, const std::vector<Headline>& headlines);
+
+struct ReportContext {
+  Provenance provenance;
+  std::string subset;           // full | ci
+  std::string bounds_file;      // as given
+};
+
+ReportBuilder results_report(const CampaignResult& result, const BoundVerdict& verdict, const ReportContext& ctx);
+
+}  // namespace mvip::verification

@@ -1,0 +1,125 @@
+#include "system_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "flight_system.hpp"
+#include "mvip/ground/command_client.hpp"
+#include "platform_probe.hpp"
+#include "run_collector.hpp"
+
+namespace mvip::verification {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+constexpr double kRateHz = 2000.0;
+
+struct Session {
+  Session(const RunPlan& plan, const RunEnvironment& env)
+      : system(spec_of(plan, env)),
+        probe(env.tap_dds, env.domain),
+        client(probe.participant(), "mvip-verify"),
+        collector(probe.participant(), static_cast<std::size_t>((plan.end_s + 5.0) * kRateHz)) {}
+
+  static integration::FlightSystemSpec spec_of(const RunPlan& plan, const RunEnvironment& env) {
+    integration::FlightSystemSpec s;
+    s.domain = env.domain;
+    s.default_stack = env.dds;
+    s.pacing = plan.pacing;
+    s.plant_args = plan.plant_args;
+    s.args["control"] = plan.control_args;
+    s.run_for_s = plan.end_s * 3.0 + 120.0;  // a bound, not a schedule: the runner stops them
+    return s;
+  }
+
+  double platform_s() { return static_cast<double>(collector.last_frame()) / kRateHz; }
+
+  // The final stage; "COMPLETED" on success.
+  std::string command(msg::Mode mode, double goal_timeout_s, std::chrono::milliseconds wait) {
+    const auto out = client.command_mode(mode, goal_timeout_s, wait);
+    if (out.timed_out) return "no final ack";
+    std::string stage = msg::to_string(out.final_stage);
+    return out.reason.empty() ? stage : stage + ": " + out.reason;
+  }
+
+  integration::FlightSystem system;
+  integration::PlatformProbe probe;
+  ground::CommandClient client;
+  RunCollector collector;
+};
+
+bool completed(const std::string& stage) { return stage == msg::to_string(msg::AckStage::kCompleted); }
+
+// ISOLATE needs a settled floater; the settle hold can restart just after
+// LEVITATE completes, so the operator's procedure retries (docs/operations.md).
+std::string isolate(Session& s) {
+  std::string stage;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    stage = s.command(msg::Mode::kIsolate, 0.0, 60s);
+    if (completed(stage)) return stage;
+    std::this_thread::sleep_for(1s);
+  }
+  return stage;
+}
+
+std::string bring_up(Session& s, const RunPlan& plan, RunOutcome& out) {
+  if (!s.probe.wait_for_mode(msg::Mode::kLocked, 30s)) return "no LOCKED ModeState within 30 s";
+  if (s.probe.collect_estimates(100, 30s).size() < 100) return "no state estimates within 30 s";
+  std::this_thread::sleep_for(200ms);  // health polls at 100 Hz: let it see the streams
+  if (auto st = s.command(msg::Mode::kLevitate, 0.0, 60s); !completed(st)) return "LEVITATE: " + st;
+  if (plan.calibrate) {
+    out.calibration = s.command(msg::Mode::kCalibrate, plan.calibrate_timeout_s,
+                                std::chrono::milliseconds(static_cast<int>(plan.calibrate_timeout_s * 2000 + 60000)));
+    if (!s.probe.wait_for_mode(msg::Mode::kLevitate, 30s)) return "not back in LEVITATE after CALIBRATE";
+    // The sweep leaves the floater moving: ISOLATE is refused until it has
+    // settled at the centre again (measured: three retries 1 s apart were too soon).
+    const double settled_by = s.platform_s() + 5.0;
+    const auto bound = Clock::now() + 60s;
+    while (s.platform_s() < settled_by && Clock::now() < bound) std::this_thread::sleep_for(100ms);
+  }
+  if (auto st = isolate(s); !completed(st)) return "ISOLATE: " + st;
+  out.isolate_at_s = s.platform_s();
+  if (out.isolate_at_s >= plan.isolate_by_s) {
+    return "ISOLATE reached at " + std::to_string(out.isolate_at_s) + " s, after the planned " +
+           std::to_string(plan.isolate_by_s) + " s";
+  }
+  return {};
+}
+
+// Until the platform's clock passes end_s; bounded by wall time (lock-step is
+// ~1.4x real time here, real time is 1x; three times the run is a stall).
+std::string run_to_end(Session& s, const RunPlan& plan) {
+  const auto bound = Clock::now() + std::chrono::seconds(static_cast<int>(plan.end_s * 3.0 + 60.0));
+  while (s.platform_s() < plan.end_s) {
+    if (Clock::now() > bound) return "the platform clock stalled at " + std::to_string(s.platform_s()) + " s";
+    if (const auto down = s.system.not_running(); !down.empty()) return "stopped: " + down;
+    std::this_thread::sleep_for(100ms);
+  }
+  return {};
+}
+
+}  // namespace
+
+RunOutcome execute(const RunPlan& plan, const RunEnvironment& env) {
+  const auto started = Clock::now();
+  RunOutcome out;
+  try {
+    Session s(plan, env);
+    out.failure = bring_up(s, plan, out);
+    if (out.failure.empty()) out.failure = run_to_end(s, plan);
+    if (out.failure.empty() && s.probe.mode_state() && s.probe.mode_state()->mode != msg::Mode::kIsolate) {
+      out.failure = std::string("left ISOLATE: mode ") + msg::to_string(s.probe.mode_state()->mode);
+    }
+    out.record = s.collector.record();
+    out.counts = s.collector.counts();
+    if (!out.ok()) out.logs = s.system.logs(1500);
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+  }
+  out.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  return out;
+}
+
+}  // namespace mvip::verification

@@ -1,0 +1,12 @@
+set terminal pngcairo size 1000,620 noenhanced font 'Sans,10'
+set output 'docs/results/transmissibility_y.png'
+set title 'Transmissibility along y'
+set xlabel 'frequency (Hz)'
+set ylabel 'transmissibility |a_floater / a_stator| (dB)'
+set grid xtics ytics mxtics mytics
+set key outside right top
+set datafile missing 'NaN'
+set logscale x
+set format x '%g'
+plot 'docs/results/transmissibility_y.dat' index 0 using 1:2 with points pt 7 ps 0.8 title 'tones (stepped sines, lock-in)', \
+     'docs/results/transmissibility_y.dat' index 1 using 1:2 with lines lw 1.5 title 'log sweep (H1)'

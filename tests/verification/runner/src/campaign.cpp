@@ -26,7 +26,7 @@ std::vector<std::unique_ptr<Scenario>> scenarios_for(Subset subset) {
   if (full) s.push_back(std::make_unique<StepScenario>());
   s.push_back(std::make_unique<ContourScenario>());
   s.push_back(std::make_unique<WorstCaseScenario>(full));
-  s.push_back(std::make_unique<AllocationEnergyScenario>());
+  s.push_back(std::make_unique<AllocationEnergyScenario>(full));
   if (full) s.push_back(std::make_unique<CoilFailureScenario>());
   if (full) s.push_back(std::make_unique<RectificationScenario>());
   return s;

@@ -29,13 +29,25 @@ std::vector<std::string> run_lines(const CampaignResult& result) {
 constexpr const char* kDifferences =
     "Why figures differ from the paper. The paper's numbers are measured on the hardware in a ground test; these "
     "come from the simulated plant (docs/algorithms/plant.md) with its modelled sensor noise, quantisation, 8 % force "
-    "scale error and 12 % field variation, and from the flight software's own model. The plant has no mains "
-    "interference (the paper's 55 Hz line), no cable stiffness or air damping, and no structural modes, so the "
-    "high-frequency slope is set by the control law, the 2 kHz loop delay and the sensor noise only; where the "
-    "floater's response at a tone falls to the accelerometer noise (2e-5 g per sample), the lock-in magnitude "
-    "flattens and the fitted 10-100 Hz slope is shallower than the loop's. Lock-step runs are deterministic "
-    "(the same numbers on every machine load); real-time runs depend on the machine's load and are reported "
-    "beside them.";
+    "scale error and 12 % field variation, and from the flight software's own model. The cable is the spring-damper "
+    "of eq. 13 with the same values in plant and model, so the feedback linearisation cancels it up to the loop's "
+    "delay; the plant has no mains interference (the paper's 55 Hz line), no unmodelled cable or actuator dynamics "
+    "and no structural modes, so the high-frequency slope is set by the control law, the 2 kHz loop delay and the "
+    "sensor noise only (the paper attributes its flatter slope above 20 Hz to exactly those unmodelled dynamics); "
+    "where the floater's response at a tone falls to the accelerometer noise (2e-5 g per sample), the lock-in "
+    "magnitude flattens and the fitted 10-100 Hz slope is shallower than the loop's.\n\n"
+    "Cut-off: the loops are tuned as the paper's section 4.3 says (crossover 0.6 Hz; 35 deg of phase margin where "
+    "the paper asks 30), and the paper's own design figure for that tuning is a 1 Hz closed-loop cut-off (Fig. 10b); "
+    "we measure 1.08 Hz (-3 dB), the design analysis gives 1.17 Hz (docs/algorithms/control.md). The paper's 0.8 Hz "
+    "is read off a measured curve without saying how; a lower crossover would lower it, at the price of the step "
+    "response and the stroke used at the worst case.\n\n"
+    "Contouring: the I-PD law of eq. 29 feeds the setpoint through the integral term only, so a moving setpoint is "
+    "followed with a lag and a radius error that grow with its speed: a 6 mm circle in 20 s is tracked to about "
+    "1.2 mm, not the paper's 2 um. The paper does not give its circle's speed or say how its reference entered the "
+    "loop; a reference feed-forward (the reference's acceleration times the inertia, plus the P and D terms on the "
+    "reference) would remove the lag and is the next change to the control law, not made yet.\n\n"
+    "Lock-step runs are deterministic (the same numbers on every machine load); real-time runs depend on the "
+    "machine's load and are reported beside them.";
 
 }  // namespace
 

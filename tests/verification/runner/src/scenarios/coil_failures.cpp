@@ -1,8 +1,10 @@
 #include "scenarios/coil_failures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "figures.hpp"
+#include "mvip/bus/messages.hpp"
 
 namespace mvip::verification {
 
@@ -31,7 +33,29 @@ void CoilFailureScenario::observe(const ScenarioContext& ctx, const RunPlan& pla
   }
   const Schedule& s = ctx.plans.schedule();
   const ToneDwell& d = plan.name == "nominal-x" ? s.nominal : s.short_dwell;
-  tones_[plan.name] = transmissibility_tones(run.record.window(d.from_s, d.to_s()), 0, s.short_dwell.frequencies_hz);
+  const RunRecord window = run.record.window(d.from_s, d.to_s());
+  tones_[plan.name] = transmissibility_tones(window, 0, s.short_dwell.frequencies_hz);
+  if (plan.name == "nominal-x") return;
+  FaultEvidence e;
+  e.isolating_throughout = !window.frames.empty();
+  for (const auto& f : window.frames) {
+    e.isolating_throughout = e.isolating_throughout && f.mode == static_cast<std::uint8_t>(msg::Mode::kIsolate);
+    for (const int coil : failed_coils(plan.name)) {
+      e.max_failed_coil_current_a = std::max(e.max_failed_coil_current_a, std::abs(f.current[coil - 1]));
+    }
+  }
+  evidence_[plan.name] = e;
+}
+
+// "fault-1+2" -> {1, 2}
+std::vector<int> CoilFailureScenario::failed_coils(const std::string& run_name) {
+  std::vector<int> coils;
+  std::size_t at = run_name.find('-');
+  while (at != std::string::npos) {
+    coils.push_back(std::stoi(run_name.substr(at + 1)));
+    at = run_name.find('+', at + 1);
+  }
+  return coils;
 }
 
 Section CoilFailureScenario::section(const ScenarioContext& ctx) {
@@ -60,8 +84,12 @@ Section CoilFailureScenario::section(const ScenarioContext& ctx) {
       worst = std::max(worst, std::abs(diff));
       measured += (measured.empty() ? "" : ", ") + fixed(db, 1) + " (" + (diff >= 0 ? "+" : "") + fixed(diff, 1) + ")";
     }
+    const FaultEvidence& e = evidence_[run];
+    const std::string note = std::string(e.isolating_throughout ? "stayed in ISOLATE" : "left ISOLATE") +
+                             "; failed coil current <= " + fixed(e.max_failed_coil_current_a * 1e3, 2) + " mA";
+    const bool held = e.isolating_throughout && e.max_failed_coil_current_a == 0.0;
     sec.rows.push_back({label + ": |T| at 1, 5, 20 Hz (vs nominal)", "function maintained", measured, "dB",
-                        met_if(worst <= 3.0, nominal == tones_.end() ? NAN : worst), "stayed in ISOLATE"});
+                        met_if(held && worst <= 3.0, nominal == tones_.end() ? NAN : worst), note});
     series.push_back({"tones, " + label, t});
   }
   plot_bode(ctx.figure_dir + "/coil_failures.png", "Transmissibility along x with failed coils", series);

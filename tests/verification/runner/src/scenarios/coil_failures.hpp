@@ -19,9 +19,17 @@ class CoilFailureScenario final : public Scenario {
   Section section(const ScenarioContext& ctx) override;
 
   static std::vector<std::vector<int>> failures();
+  static std::vector<int> failed_coils(const std::string& run_name);  // "fault-1+2" -> {1, 2}
 
  private:
+  // What the record says about a failure run's analysis window: the mode of
+  // every command, and the largest current any failed coil still carried.
+  struct FaultEvidence {
+    bool isolating_throughout = false;
+    double max_failed_coil_current_a = 0.0;
+  };
   std::map<std::string, std::vector<TonePoint>> tones_;  // by run name, nominal-x included
+  std::map<std::string, FaultEvidence> evidence_;
   std::map<std::string, std::string> failures_;
 };
 

@@ -1,6 +1,6 @@
 set terminal pngcairo size 1000,620 noenhanced font 'Sans,10'
 set output 'docs/results/allocation_power.png'
-set title 'Allocation power, 1 s of the worst case (platform time)'
+set title 'Allocation power, 1 s of CALIBRATE (six axes)'
 set xlabel 'time (s)'
 set ylabel 'sum I^2 (A^2)'
 set grid xtics ytics mxtics mytics

@@ -57,7 +57,8 @@ Section TransmissibilityScenario::section(const ScenarioContext& ctx) {
     if (t.empty()) continue;
     const BodeSummary b = summarise_bode(t);
     sec.rows.push_back({ax + ": cut-off frequency", a == 'x' ? "0.8" : "—", fixed(b.cutoff_hz, 2), "Hz",
-                        a == 'x' ? met_if(std::abs(b.cutoff_hz - 0.8) <= 0.2, b.cutoff_hz) : "—", "within 0.2 Hz of the paper's"});
+                        a == 'x' ? met_if(std::abs(b.cutoff_hz - 0.8) <= 0.2, b.cutoff_hz) : "—",
+                        a == 'x' ? "met if within 0.2 Hz of the paper's; -3 dB point, see Differences" : ""});
     sec.rows.push_back({ax + ": resonance peak", "—", fixed(b.peak_db, 1) + " at " + fixed(b.peak_hz, 2) + " Hz", "dB", "—", ""});
     sec.rows.push_back({ax + ": slope 1-10 Hz", "-40", fixed(b.slope_1_10_db_per_dec, 1), "dB/dec",
                         met_if(b.slope_1_10_db_per_dec <= -40.0, b.slope_1_10_db_per_dec), ""});

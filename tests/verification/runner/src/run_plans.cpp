@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mvip/verification/metrics.hpp"
+
 namespace mvip::verification {
 namespace {
 
@@ -27,13 +29,11 @@ ToneDwell dwell(std::vector<double> f, double onset_s, double settle_s, double l
 
 }  // namespace
 
+// Each tone on the analysis library's record grid (snap_to_record_grid, which
+// also refuses a bad frequency or length), then sorted without duplicates.
 std::vector<double> snap_to_window(const std::vector<double>& frequencies_hz, double length_s) {
-  if (!(length_s > 0.0)) throw std::invalid_argument("snap_to_window: length_s must be > 0");
   std::vector<double> out;
-  for (const double f : frequencies_hz) {
-    if (!(f > 0.0) || !std::isfinite(f)) throw std::invalid_argument("snap_to_window: frequency " + num(f) + " must be > 0");
-    out.push_back(std::max(1.0, std::round(f * length_s)) / length_s);
-  }
+  for (const double f : frequencies_hz) out.push_back(snap_to_record_grid(f, length_s));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -35,27 +35,19 @@ void CoilFailureScenario::observe(const ScenarioContext& ctx, const RunPlan& pla
   const ToneDwell& d = plan.name == "nominal-x" ? s.nominal : s.short_dwell;
   const RunRecord window = run.record.window(d.from_s, d.to_s());
   tones_[plan.name] = transmissibility_tones(window, 0, s.short_dwell.frequencies_hz);
-  if (plan.name == "nominal-x") return;
+  const auto all = failures();
+  const auto failed = std::find_if(all.begin(), all.end(),
+                                   [&](const auto& coils) { return ctx.plans.coil_fault(coils).name == plan.name; });
+  if (failed == all.end()) return;  // the nominal run
   FaultEvidence e;
   e.isolating_throughout = !window.frames.empty();
   for (const auto& f : window.frames) {
     e.isolating_throughout = e.isolating_throughout && f.mode == static_cast<std::uint8_t>(msg::Mode::kIsolate);
-    for (const int coil : failed_coils(plan.name)) {
+    for (const int coil : *failed) {
       e.max_failed_coil_current_a = std::max(e.max_failed_coil_current_a, std::abs(f.current[coil - 1]));
     }
   }
   evidence_[plan.name] = e;
-}
-
-// "fault-1+2" -> {1, 2}
-std::vector<int> CoilFailureScenario::failed_coils(const std::string& run_name) {
-  std::vector<int> coils;
-  std::size_t at = run_name.find('-');
-  while (at != std::string::npos) {
-    coils.push_back(std::stoi(run_name.substr(at + 1)));
-    at = run_name.find('+', at + 1);
-  }
-  return coils;
 }
 
 Section CoilFailureScenario::section(const ScenarioContext& ctx) {

@@ -19,7 +19,6 @@ class CoilFailureScenario final : public Scenario {
   Section section(const ScenarioContext& ctx) override;
 
   static std::vector<std::vector<int>> failures();
-  static std::vector<int> failed_coils(const std::string& run_name);  // "fault-1+2" -> {1, 2}
 
  private:
   // What the record says about a failure run's analysis window: the mode of

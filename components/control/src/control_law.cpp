@@ -88,6 +88,11 @@ bool ControlLaw::accept_seq(std::uint64_t seq) {
   return false;
 }
 
+// Time into the current CALIBRATE run: the sweep and the wrench chirp share it.
+double ControlLaw::calibration_time_s(std::uint64_t frame_ns) const {
+  return frame_ns > sweep_start_ns_ ? static_cast<double>(frame_ns - sweep_start_ns_) * 1e-9 : 0.0;
+}
+
 core::Pose ControlLaw::setpoint_at(std::uint64_t stamp_ns) {
   const core::Pose base = setpoints_.at(mode_, static_cast<double>(stamp_ns) * 1e-9);
   if (mode_ != Mode::kCalibrate) {
@@ -98,8 +103,7 @@ core::Pose ControlLaw::setpoint_at(std::uint64_t stamp_ns) {
     sweeping_ = true;
     sweep_start_ns_ = stamp_ns;
   }
-  sweep_t_s_ = stamp_ns > sweep_start_ns_ ? static_cast<double>(stamp_ns - sweep_start_ns_) * 1e-9 : 0.0;
-  return core::Pose::from_vector(base.as_vector() + sweep_.at(sweep_t_s_));
+  return core::Pose::from_vector(base.as_vector() + sweep_.at(calibration_time_s(stamp_ns)));
 }
 
 StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t now_ns, msg::WrenchCommand& out) {
@@ -137,7 +141,7 @@ StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t n
     const std::uint64_t frame_ns = estimate.sensor_seq * frame_period_ns_;
     const core::Vec6 virtual_wrench = controller_.step(setpoint_at(frame_ns), measured, accel);
     wrench = linearisation_.command_wrench(virtual_wrench, estimate.pose, estimate.velocity);
-    if (sweeping_) wrench += excitation_.at(sweep_t_s_);  // in the WrenchCommand: the RLS regressor sees it
+    if (sweeping_) wrench += excitation_.at(calibration_time_s(frame_ns));  // in the WrenchCommand: the RLS regressor sees it
     outcome = StepOutcome::kCommanded;
     ++counters_.commanded;
   }

@@ -96,6 +96,7 @@ class ControlLaw {
   bool accept_seq(std::uint64_t seq);
   bool last_step_rejected_ = false;
   core::Pose setpoint_at(std::uint64_t stamp_ns);
+  double calibration_time_s(std::uint64_t frame_ns) const;
   void schedule_telemetry(std::uint64_t stamp_ns);
 
   core::PlatformController controller_;
@@ -112,7 +113,6 @@ class ControlLaw {
   std::uint8_t coil_mask_ = 0xFF;
   bool armed_ = false;  // loops reset since the last locked step
   std::uint64_t sweep_start_ns_ = 0;
-  double sweep_t_s_ = 0.0;  // time into the CALIBRATE run of the current step
   bool sweeping_ = false;
 
   bool have_seq_ = false;

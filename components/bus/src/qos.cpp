@@ -28,6 +28,10 @@ QosSpec qos_for(QosProfile profile) {
       // Lease of 500 ms: health notices a killed process within a second
       // even between its 1 Hz reports.
       return {Reliability::kReliable, Durability::kVolatile, History::kKeepLast, 1, {}, milliseconds(500), 0, 0};
+    case QosProfile::kMonitor:
+      // Best effort like the loop it decimates, but no deadline: a reader
+      // that needs 100 Hz must not pay for a 2 kHz deadline timer.
+      return {Reliability::kBestEffort, Durability::kVolatile, History::kKeepLast, 1, {}, {}, 0, 0};
   }
   return {};
 }
@@ -40,6 +44,7 @@ const char* to_string(QosProfile profile) {
     case QosProfile::kTelemetry: return "telemetry";
     case QosProfile::kEvent: return "event";
     case QosProfile::kHealth: return "health";
+    case QosProfile::kMonitor: return "monitor";
   }
   return "unknown";
 }

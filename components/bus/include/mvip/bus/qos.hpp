@@ -14,6 +14,7 @@ enum class QosProfile {
   kTelemetry,      // ground telemetry: reliable, keep-last 16
   kEvent,          // events: reliable, transient-local, keep-last 64 (a late console sees recent history)
   kHealth,         // component health: reliable, keep-last 1 per instance, liveliness lease
+  kMonitor,        // 100 Hz decimation of a loop topic for FDIR and tools: best-effort, keep-last 1, no deadline
 };
 
 enum class Reliability { kBestEffort, kReliable };

@@ -35,6 +35,14 @@ inline constexpr Topic<msg::PlatformTelemetry> kPlatformTelemetry{{"mvip/platfor
 inline constexpr Topic<msg::Event> kEvent{{"mvip/event", "mvip::Event", QosProfile::kEvent}};
 inline constexpr Topic<msg::CalibrationResult> kCalibrationResult{{"mvip/calibration_result", "mvip::CalibrationResult", QosProfile::kCommandStatus}};
 
+// 100 Hz decimations of the loop outputs (every 20th sample, written by the
+// loop component off its loop thread): what health's FDIR and the ground
+// read, so that nothing but the next loop stage pays for 2 kHz. Same types as
+// the full-rate topics; not in kAll, since they repeat samples kAll records.
+inline constexpr Topic<msg::StateEstimate> kStateEstimateMonitor{{"mvip/monitor/state_estimate", "mvip::StateEstimate", QosProfile::kMonitor}};
+inline constexpr Topic<msg::WrenchCommand> kWrenchCommandMonitor{{"mvip/monitor/wrench_command", "mvip::WrenchCommand", QosProfile::kMonitor}};
+inline constexpr Topic<msg::CoilCurrents> kCoilCurrentsMonitor{{"mvip/monitor/coil_currents", "mvip::CoilCurrents", QosProfile::kMonitor}};
+
 // For tools that handle every topic (recorder, replay, interop tests).
 inline constexpr std::array<TopicSpec, 11> kAll{
     kSensorFrame.spec,   kStateEstimate.spec, kWrenchCommand.spec,      kCoilCurrents.spec,

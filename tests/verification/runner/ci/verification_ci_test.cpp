@@ -2,26 +2,37 @@
 // x-axis tones, the noise, a shortened contour and the worst case in
 // lock-step and exits 0 only if every headline figure is within its bound
 // (tests/verification/bounds.yaml). Its report goes into the build tree.
+// It runs once with the flight processes on each stack: a loop that holds on
+// one stack and emergency-locks on the other is a regression too.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
 #include <thread>
 
 #include "mvip/runtime/child_process.hpp"
 
 namespace {
 
-TEST(VerificationCi, HeadlineFiguresStayWithinTheirBounds) {
+// Runs the CI subset with the flight processes on `stack`, in its own
+// domains (base .. base+19) and its own output folder.
+void run_ci_subset(const std::string& stack, const std::string& domain_base) {
+  const std::string out = std::string(MVIP_VERIFY_CI_OUT) + "-" + stack;
   mvip::runtime::ChildSpec spec;
-  spec.argv = {MVIP_VERIFY_EXE, "--subset", "ci", "--out", MVIP_VERIFY_CI_OUT, "--work",
-               MVIP_VERIFY_CI_OUT "/work", "--domain-base", "60"};
-  spec.log_path = MVIP_VERIFY_CI_OUT ".log";
+  spec.argv = {MVIP_VERIFY_EXE, "--subset", "ci", "--dds", stack, "--out", out, "--work", out + "/work",
+               "--domain-base", domain_base};
+  spec.log_path = out + ".log";
   mvip::runtime::ChildProcess verify(spec);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(280);
   while (verify.running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  ASSERT_FALSE(verify.running()) << "mvip-verify --subset ci did not finish within 280 s (log " << spec.log_path << ")";
-  EXPECT_EQ(*verify.exit_status(), 0) << "a headline figure regressed past its bound: see " << spec.log_path
-                                      << " and " << MVIP_VERIFY_CI_OUT "/results.md";
+  ASSERT_FALSE(verify.running()) << "mvip-verify --subset ci --dds " << stack << " did not finish within 280 s (log "
+                                 << spec.log_path << ")";
+  EXPECT_EQ(*verify.exit_status(), 0) << "a headline figure regressed past its bound: see " << spec.log_path << " and "
+                                      << out << "/results.md";
 }
+
+TEST(VerificationCi, HeadlineFiguresStayWithinTheirBoundsOnFastDds) { run_ci_subset("fast", "60"); }
+
+TEST(VerificationCi, HeadlineFiguresStayWithinTheirBoundsOnCycloneDds) { run_ci_subset("cyclone", "80"); }
 
 }  // namespace

@@ -16,6 +16,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # verification plots, namespace tests, network checks
   gnuplot-nox iproute2 procps tmux tcpdump
+  # soak and hold benchmarks (tests/soak): status parsing, a core kept busy
+  jq stress-ng
 )
 
 missing=()

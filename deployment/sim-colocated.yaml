@@ -11,6 +11,11 @@ partitions:
     computer: sim
     dds: fast
     domain: 0
+    # The loop threads (plant, sensing, control, allocation) at SCHED_FIFO 80
+    # where the system allows it (root or CAP_SYS_NICE); elsewhere a warning
+    # and normal scheduling (docs/deployment.md, "Real-time settings").
+    priority: 80
+    realtime: optional
 processes:
   - {name: health, partition: flight, component: health, restart: {policy: on-failure, max_restarts: 3, backoff_ms: 1000}}
   - name: flight-loop

@@ -1,60 +1,33 @@
 #include "mvip/allocation/allocation_node.hpp"
 
 #include "mvip/bus/topics.hpp"
-#include "mvip/runtime/clock.hpp"
 
 namespace mvip::allocation {
 
 AllocationNode::AllocationNode(const runtime::NodeContext& ctx, const AllocationStageConfig& config)
     : name_(ctx.instance_name),
       stage_(ctx.platform, config),
-      loop_(static_cast<std::uint64_t>(1e9 / ctx.platform.control.loop_rate_hz)),
-      writer_(ctx.participant.create_writer(bus::topics::kCoilCurrents)),
-      health_(ctx.participant, ctx.instance_name),
-      mode_reader_(ctx.participant.create_reader(bus::topics::kModeState)),
-      command_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommand)) {
-  commands_.reserve(256);  // take() appends at most 256: no allocation in the callback
-  mode_states_.reserve(256);
-  // Mode first: a transient-local ModeState already there applies before the first command.
-  mode_reader_->on_data_available([this] { process_pending_mode_states(); });
-  process_pending_mode_states();
-  command_reader_->on_data_available([this] { process_pending_commands(); });
+      status_(stage_),
+      mode_(ctx.participant, bus::topics::kModeState),
+      loop_(ctx, {bus::topics::kWrenchCommand, bus::topics::kCoilCurrents, bus::topics::kCoilCurrentsMonitor}, *this) {}
+
+void AllocationNode::poll(std::uint64_t) {
+  if (const auto* state = mode_.take()) stage_.set_mode_state(*state);
 }
 
-void AllocationNode::process_pending_mode_states() {
-  std::lock_guard lock(mutex_);
-  mode_states_.clear();
-  mode_reader_->take_data(mode_states_);
-  if (!mode_states_.empty()) stage_.set_mode_state(mode_states_.back());
+bool AllocationNode::step(const msg::WrenchCommand& command, std::uint64_t now_ns, msg::CoilCurrents& out) {
+  const auto outcome = stage_.allocate(command, now_ns, out);
+  return outcome == CommandOutcome::kAllocated || outcome == CommandOutcome::kZeroLocked;
 }
 
-void AllocationNode::process_pending_commands() {
-  std::lock_guard lock(mutex_);
-  commands_.clear();
-  command_reader_->take_data(commands_);
-  for (const auto& command : commands_) {
-    if (resend_.answer_repeat(command.seq, *writer_, currents_)) continue;
-    const auto outcome = stage_.allocate(command, runtime::monotonic_ns(), currents_);
-    if (outcome != CommandOutcome::kAllocated && outcome != CommandOutcome::kZeroLocked) continue;
-    writer_->write(currents_);
-    resend_.answered(command.seq);
-    loop_.record(command.stamp_ns, runtime::monotonic_ns());
-  }
-}
+void AllocationNode::publish_status(std::uint64_t) { status_.publish(stage_); }
 
-void AllocationNode::housekeeping(std::uint64_t now_ns) {
-  std::lock_guard lock(mutex_);
-  const auto assessment = stage_.assess(now_ns);
-  health_.set_state(assessment.state, assessment.detail);
-  health_.set_mode(stage_.mode());
-  health_.set_coil_health(static_cast<std::uint8_t>(stage_.healthy().to_ulong()));
-  health_.set_loop(loop_.snapshot());
-  health_.tick(now_ns);
-}
-
-void AllocationNode::stop(std::uint64_t now_ns) {
-  std::lock_guard lock(mutex_);
-  health_.report_stopping(now_ns);
+void AllocationNode::report(std::uint64_t now_ns, runtime::LoopReport& report) {
+  const AllocationStage& s = status_.latest();
+  const auto assessment = s.assess(now_ns);
+  report.health().set_state(assessment.state, assessment.detail);
+  report.health().set_mode(s.mode());
+  report.health().set_coil_health(static_cast<std::uint8_t>(s.healthy().to_ulong()));
 }
 
 }  // namespace mvip::allocation

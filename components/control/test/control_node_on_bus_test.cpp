@@ -1,6 +1,7 @@
 // ControlNode on a real Fast DDS participant in this process (domain 13):
 // with LEVITATE on mvip/mode_state, an estimate on mvip/state_estimate comes
-// back as a WrenchCommand carrying its trace, and telemetry follows.
+// back as a WrenchCommand carrying its trace, and telemetry follows once
+// housekeeping runs.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -43,11 +44,15 @@ TEST(ControlNodeOnBus, AnswersAnEstimateWithTheGravityFeedForwardAndTelemetry) {
   const auto& out = got.back();
   EXPECT_NEAR(out.wrench(core::kZ), platform.mass_kg * platform.gravity_mps2, 1e-9);
   EXPECT_GE(out.sensor_seq, 100u);  // the fixture's sensor_seq = k + 100
+  // Telemetry leaves from housekeeping (never from the loop thread).
   std::vector<msg::PlatformTelemetry> t;
-  EXPECT_TRUE(telemetry->wait(2s));
-  telemetry->take_data(t);
+  const auto telemetry_deadline = std::chrono::steady_clock::now() + 2s;
+  while (t.empty() && std::chrono::steady_clock::now() < telemetry_deadline) {
+    estimates->write(test::estimate(k++));
+    node.housekeeping(runtime::monotonic_ns());
+    if (telemetry->wait(10ms)) telemetry->take_data(t);
+  }
   EXPECT_FALSE(t.empty());
-  node.housekeeping(runtime::monotonic_ns());
   node.stop(runtime::monotonic_ns());
 }
 

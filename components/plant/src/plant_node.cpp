@@ -3,10 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <cerrno>
-#include <cmath>
-#include <utility>
 #include <chrono>
 #include <ctime>
+#include <utility>
 
 #include "mvip/bus/topics.hpp"
 #include "mvip/runtime/clock.hpp"
@@ -16,13 +15,10 @@ namespace mvip::plant {
 namespace {
 
 constexpr std::uint64_t kTruthPeriodNs = 100'000'000;  // 10 Hz ground-truth summary
+constexpr std::size_t kMaxTake = 64;
 
 // Thrown out of a blocking PacerIo call when the node stops.
 struct StopRequested {};
-
-std::uint64_t period_ns(const core::PlatformConfig& p) {
-  return static_cast<std::uint64_t>(std::llround(1e9 / p.control.loop_rate_hz));
-}
 
 std::string clipped(std::string s, std::size_t max) {
   if (s.size() > max) s.resize(max);
@@ -39,42 +35,54 @@ std::vector<std::uint32_t> fault_codes(std::uint32_t bits) {
 
 }  // namespace
 
+// The Pacer's world on the loop thread: the clock, the frame writer, the
+// currents reader (taken and waited on directly) and the mode mailbox.
 class PlantNode::BusIo final : public PacerIo {
  public:
-  explicit BusIo(PlantNode& node) : node_(node) {}
+  BusIo(PlantNode& node, const std::atomic<bool>& stop) : node_(node), stop_(stop) {}
 
   std::uint64_t now_ns() override { return runtime::monotonic_ns(); }
 
   void sleep_until(std::uint64_t t_ns) override {
-    if (node_.stopping_) throw StopRequested{};
-    timespec ts{static_cast<time_t>(t_ns / 1'000'000'000ull), static_cast<long>(t_ns % 1'000'000'000ull)};
+    if (stop_.load(std::memory_order_relaxed)) throw StopRequested{};
+    const timespec ts{static_cast<time_t>(t_ns / 1'000'000'000ull), static_cast<long>(t_ns % 1'000'000'000ull)};
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
     }
   }
 
   void publish(const msg::SensorFrame& frame) override { node_.frame_writer_->write(frame); }
 
+  // Newest by the frame it answers: a late, reordered sample never replaces a fresher one.
   std::optional<msg::CoilCurrents> take_currents() override {
-    std::lock_guard lock(node_.mutex_);
-    return std::exchange(node_.currents_, std::nullopt);
+    std::optional<msg::CoilCurrents> newest;
+    auto& scratch = node_.currents_scratch_;
+    std::size_t n = 0;
+    do {
+      scratch.clear();
+      n = node_.currents_reader_->take(scratch, kMaxTake);
+      for (const auto& s : scratch) {
+        if (s.info.valid_data && (!newest || s.data.sensor_seq >= newest->sensor_seq)) newest = s.data;
+      }
+    } while (n == kMaxTake);
+    return newest;
   }
 
   std::optional<msg::Mode> take_mode() override {
-    std::lock_guard lock(node_.mutex_);
-    return std::exchange(node_.mode_, std::nullopt);
+    const auto* state = node_.mode_input_.take();
+    if (!state) return std::nullopt;
+    node_.mode_ = state->mode;
+    return state->mode;
   }
 
   void wait_for_currents(std::uint64_t deadline_ns) override {
-    std::unique_lock lock(node_.mutex_);
     const std::uint64_t now = now_ns();
-    if (deadline_ns > now)
-      node_.currents_arrived_.wait_for(lock, std::chrono::nanoseconds(deadline_ns - now),
-                                       [this] { return node_.currents_.has_value() || node_.stopping_; });
-    if (node_.stopping_) throw StopRequested{};
+    if (deadline_ns > now) node_.currents_reader_->wait(std::chrono::nanoseconds(deadline_ns - now));
+    if (stop_.load(std::memory_order_relaxed)) throw StopRequested{};
   }
 
  private:
   PlantNode& node_;
+  const std::atomic<bool>& stop_;
 };
 
 PlantNode::PlantNode(const runtime::NodeContext& ctx, const PlantOptions& options, PlantRunOutcome* outcome)
@@ -84,74 +92,41 @@ PlantNode::PlantNode(const runtime::NodeContext& ctx, const PlantOptions& option
       peer_wait_ns_(options.lockstep_config().first_answer_within_ns),
       outcome_(outcome),
       sim_(ctx.platform, options.simulator_config()),
-      pacer_(make_pacer(options.pacing, period_ns(ctx.platform), options.lockstep_config())),
-      loop_stats_(period_ns(ctx.platform)),
+      pacer_(make_pacer(options.pacing, runtime::loop_period_ns(ctx.platform), options.lockstep_config())),
+      status_(LoopStatus{sim_.status(), msg::Mode::kLocked, false}),
       frame_writer_(ctx.participant.create_writer(bus::topics::kSensorFrame)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
-      health_(ctx.participant, ctx.instance_name),
-      mode_reader_(ctx.participant.create_reader(bus::topics::kModeState)),
+      report_(ctx.participant, ctx.instance_name, runtime::loop_period_ns(ctx.platform)),
+      mode_input_(ctx.participant, bus::topics::kModeState),
       currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrents)) {
-  currents_scratch_.reserve(256);  // take() appends at most 256: no allocation in the callback
-  modes_scratch_.reserve(256);
-  events_.reserve(256);
-  status_ = sim_.status();
-  mode_reader_->on_data_available([this] { on_mode_states(); });
-  on_mode_states();  // a transient-local ModeState already there applies before frame 1
-  currents_reader_->on_data_available([this] { on_currents(); });
+  events_scratch_.reserve(256);
+  currents_scratch_.reserve(kMaxTake);
   spdlog::info("{}: pacing {}, excitation {}, {} scheduled fault(s), duration {} s", name_, pacer_->name(),
                options.excitation, options.faults.size(), duration_s_);
-  loop_thread_ = std::thread([this] { run_loop(); });
+  loop_thread_ = std::make_unique<runtime::LoopThread>("loop-" + name_, ctx.realtime,
+                                                       [this](const std::atomic<bool>& stop) { run_loop(stop); });
 }
 
-PlantNode::~PlantNode() {
-  stopping_ = true;
-  currents_arrived_.notify_all();
-  if (loop_thread_.joinable()) loop_thread_.join();
-}
-
-void PlantNode::on_currents() {
-  std::lock_guard lock(mutex_);
-  currents_scratch_.clear();
-  currents_reader_->take_data(currents_scratch_);
-  for (const auto& c : currents_scratch_) {
-    // Newest by the frame it answers: a late, reordered sample never replaces a fresher one.
-    if (!currents_ || c.sensor_seq >= currents_->sensor_seq) currents_ = c;
-  }
-  if (!currents_scratch_.empty()) currents_arrived_.notify_all();
-}
-
-void PlantNode::on_mode_states() {
-  std::lock_guard lock(mutex_);
-  modes_scratch_.clear();
-  mode_reader_->take_data(modes_scratch_);
-  if (modes_scratch_.empty()) return;
-  mode_ = modes_scratch_.back().mode;
-  last_mode_ = *mode_;
-}
+PlantNode::~PlantNode() { loop_thread_.reset(); }
 
 // Lock-step only: frame 1 is worth sending once someone can read it and
 // someone can answer (resends of it are ignored by sensing once it has it).
-void PlantNode::wait_for_peers() {
+void PlantNode::wait_for_peers(const std::atomic<bool>& stop) {
   const std::uint64_t deadline = runtime::monotonic_ns() + peer_wait_ns_;
-  while (!stopping_ && runtime::monotonic_ns() < deadline) {
+  while (!stop && runtime::monotonic_ns() < deadline) {
     if (frame_writer_->matched_readers() >= 1 && currents_reader_->status().matched_writers >= 1) return;
     runtime::wait_for_shutdown(std::chrono::milliseconds(20));
   }
 }
 
-void PlantNode::run_loop() {
-  BusIo io(*this);
+void PlantNode::run_loop(const std::atomic<bool>& stop) {
+  BusIo io(*this, stop);
   try {
-    if (lockstep_) wait_for_peers();
+    if (lockstep_) wait_for_peers(stop);
     for (;;) {
-      if (stopping_) return;
+      if (stop) return;
       if (duration_s_ > 0 && sim_.time_s() >= duration_s_ - 1e-9) return finish({});
-      const StepTiming timing = pacer_->step(sim_, io);
-      std::lock_guard lock(mutex_);
-      loop_stats_.record(timing.input_ns, timing.done_ns);
-      status_ = sim_.status();
-      sim_.take_events(events_);
-      started_ = true;
+      after_step(pacer_->step(sim_, io));
     }
   } catch (const StopRequested&) {
   } catch (const std::exception& e) {
@@ -159,9 +134,17 @@ void PlantNode::run_loop() {
   }
 }
 
+void PlantNode::after_step(const StepTiming& timing) {
+  report_.record(timing.input_ns, timing.done_ns);
+  status_.publish(LoopStatus{sim_.status(), mode_, true});
+  sim_.take_events(events_scratch_);
+  for (auto& e : events_scratch_) events_.push(std::move(e));  // moved: no allocation
+  events_scratch_.clear();
+}
+
 void PlantNode::finish(const std::string& error) {
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(error_mutex_);
     if (!error.empty()) error_ = error;
   }
   if (error.empty()) {
@@ -173,24 +156,9 @@ void PlantNode::finish(const std::string& error) {
   runtime::request_shutdown();
 }
 
-void PlantNode::housekeeping(std::uint64_t now_ns) {
-  std::vector<msg::Event> events;
-  PlantStatus status;
-  std::optional<std::string> error;
-  bool started = false;
-  msg::Mode mode;
-  msg::LoopStatistics loop;
-  {
-    std::lock_guard lock(mutex_);
-    events.swap(events_);
-    events_.reserve(256);
-    status = status_;
-    error = error_;
-    started = started_;
-    mode = last_mode_;
-    loop = loop_stats_.snapshot();
-  }
-  for (auto& e : events) {
+void PlantNode::publish_events(std::uint64_t now_ns) {
+  msg::Event e;
+  while (events_.pop(e)) {
     e.seq = ++event_seq_;
     e.stamp_ns = now_ns;
     e.source = clipped(name_, msg::kEventSourceMax);
@@ -199,29 +167,37 @@ void PlantNode::housekeeping(std::uint64_t now_ns) {
                 name_, e.code, e.text);
     event_writer_->write(e);
   }
+}
+
+void PlantNode::housekeeping(std::uint64_t now_ns) {
+  const LoopStatus& s = status_.latest();
+  std::optional<std::string> error;
+  {
+    std::lock_guard lock(error_mutex_);
+    error = error_;
+  }
+  publish_events(now_ns);
   if (now_ns - last_truth_ns_ >= kTruthPeriodNs) {
-    truth_detail_ = summary(status);
+    truth_detail_ = summary(s.plant);
     last_truth_ns_ = now_ns;
     spdlog::debug("{}: truth {}", name_, truth_detail_);
   }
   msg::ComponentState state = msg::ComponentState::kNominal;
   if (error) state = msg::ComponentState::kFault;
-  else if (!started) state = msg::ComponentState::kStarting;
-  else if (status.fault_bits != 0) state = msg::ComponentState::kDegraded;
-  health_.set_state(state, clipped(error ? *error : truth_detail_, msg::kDetailMax));
-  health_.set_mode(mode);
-  health_.set_faults(status.fault_bits, fault_codes(status.fault_bits));
-  health_.set_coil_health(status.coil_health_mask);
-  health_.set_loop(loop);
-  health_.tick(now_ns);
+  else if (!s.started) state = msg::ComponentState::kStarting;
+  else if (s.plant.fault_bits != 0) state = msg::ComponentState::kDegraded;
+  auto& health = report_.health();
+  health.set_state(state, clipped(error ? *error : truth_detail_, msg::kDetailMax));
+  health.set_mode(s.mode);
+  health.set_faults(s.plant.fault_bits, fault_codes(s.plant.fault_bits));
+  health.set_coil_health(s.plant.coil_health_mask);
+  report_.publish(now_ns);
 }
 
 void PlantNode::stop(std::uint64_t now_ns) {
-  stopping_ = true;
-  currents_arrived_.notify_all();
-  if (loop_thread_.joinable()) loop_thread_.join();
+  if (loop_thread_) loop_thread_->stop();
   housekeeping(now_ns);  // the last events and truth
-  health_.report_stopping(now_ns);
+  report_.report_stopping(now_ns);
 }
 
 }  // namespace mvip::plant

@@ -4,6 +4,7 @@
 #include "mvip/runtime/component_main.hpp"
 #include "mvip/runtime/component_options.hpp"
 #include "mvip/runtime/component_registration.hpp"
+#include "mvip/runtime/realtime.hpp"
 
 namespace mvip::runtime {
 
@@ -28,13 +29,14 @@ std::vector<const ComponentRegistration*> chosen(const CLI::App& app,
 
 int run_hosted(const CommonOptions& common, double run_for_s, const std::vector<const ComponentRegistration*>& hosted) {
   apply_log_level(common.log_level);
+  const auto realtime = start_process_realtime(common.name);
   const auto platform = core::load_platform_config(common.platform_file);
   const auto config = participant_config(common);
   auto participant = bus::create_participant(config);
   std::vector<std::unique_ptr<Node>> nodes;
   std::string names;
   for (const auto* r : hosted) {
-    nodes.push_back(r->factory(NodeContext{*participant, platform, r->name}));
+    nodes.push_back(r->factory(NodeContext{*participant, platform, r->name, realtime}));
     names += (names.empty() ? "" : " ") + r->name;
   }
   spdlog::info("{}: [{}] on {} domain {}", common.name, names, bus::to_string(config.stack), config.domain_id);
@@ -67,6 +69,9 @@ int host_main(int argc, char** argv, const std::vector<ComponentRegistration>& a
   }
   try {
     return run_hosted(common, run_for_s, chosen(app, available));
+  } catch (const RealtimeError& e) {
+    spdlog::critical("{}: refusing to start: real-time settings required: {}", common.name, e.what());
+    return 4;
   } catch (const bus::ConfinementError& e) {
     spdlog::critical("{}: refusing to start: {}", common.name, e.what());
     return 3;

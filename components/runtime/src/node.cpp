@@ -1,9 +1,15 @@
 #include "mvip/runtime/node.hpp"
 
+#include <cmath>
+
 #include "mvip/runtime/clock.hpp"
 #include "mvip/runtime/shutdown.hpp"
 
 namespace mvip::runtime {
+
+std::uint64_t loop_period_ns(const core::PlatformConfig& platform) {
+  return static_cast<std::uint64_t>(std::llround(1e9 / platform.control.loop_rate_hz));
+}
 
 void run_nodes(std::vector<std::unique_ptr<Node>>& nodes, std::chrono::nanoseconds period,
                std::chrono::nanoseconds max_duration) {

@@ -31,7 +31,8 @@ Computer read_computer(const Fields& f) {
 }
 
 Partition read_partition(const Fields& f) {
-  f.only({"name", "computer", "cpus", "priority", "memory_limit_mb", "dds", "domain", "dds_partitions"});
+  f.only({"name", "computer", "cpus", "priority", "memory_limit_mb", "lock_memory", "realtime", "dds", "domain",
+          "dds_partitions"});
   Partition p;
   p.name = f.text("name");
   p.computer = f.text("computer");
@@ -44,6 +45,12 @@ Partition read_partition(const Fields& f) {
   }
   if (auto v = f.optional_integer("priority", 1, 99)) p.priority = static_cast<int>(*v);
   if (auto v = f.optional_integer("memory_limit_mb", 16, 1 << 20)) p.memory_limit_mb = static_cast<std::uint64_t>(*v);
+  p.lock_memory = f.boolean("lock_memory", false);
+  const auto realtime = f.text("realtime", "required");
+  if (realtime != "required" && realtime != "optional") {
+    f.fail("realtime", "'" + realtime + "' is not a real-time policy (required or optional)");
+  }
+  p.realtime_required = realtime == "required";
   p.dds = f.text("dds", "fast");
   if (p.dds != "fast" && p.dds != "cyclone") f.fail("dds", "'" + p.dds + "' is not a DDS stack (fast or cyclone)");
   p.domain = static_cast<std::uint32_t>(f.integer("domain", 0, 232, 0));

@@ -54,6 +54,23 @@ void use_colocation_profile(ProcessPlan& p, const Computer& computer, const std:
   }
 }
 
+// The partition's real-time settings, for the process to apply to its loop
+// threads itself (docs/deployment.md, "Real-time settings"): applied by pid
+// from here, they raced the process's own thread creation and reached only
+// its main thread.
+void append_realtime_environment(ProcessPlan& p) {
+  if (p.priority) p.env.emplace_back("MVIP_RT_PRIORITY", std::to_string(*p.priority));
+  if (!p.cpus.empty()) {
+    std::string list;
+    for (int c : p.cpus) list += (list.empty() ? "" : ",") + std::to_string(c);
+    p.env.emplace_back("MVIP_RT_CPUS", list);
+  }
+  if (p.lock_memory) p.env.emplace_back("MVIP_RT_MLOCK", "1");
+  if (!p.cpus.empty() || p.priority || p.lock_memory) {
+    p.env.emplace_back("MVIP_RT_REQUIRED", p.realtime_required ? "required" : "optional");
+  }
+}
+
 ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const PlanOptions& o) {
   const Partition& partition = d.partition(spec.partition);
   const Computer& computer = d.computer(partition.computer);
@@ -81,7 +98,10 @@ ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const Pla
   }
   p.cpus = partition.cpus;
   p.priority = partition.priority;
+  p.lock_memory = partition.lock_memory;
+  p.realtime_required = partition.realtime_required;
   p.memory_limit_mb = partition.memory_limit_mb;
+  append_realtime_environment(p);
   p.restart = spec.restart;
   p.log_path = o.run_dir + "/" + spec.name + ".log";
   return p;
@@ -124,6 +144,10 @@ std::string describe(const LaunchPlan& plan) {
       s << "\n";
     }
     if (p.priority) s << "  priority SCHED_FIFO " << *p.priority << "\n";
+    if (p.lock_memory) s << "  mlockall\n";
+    if (!p.cpus.empty() || p.priority || p.lock_memory) {
+      s << "  real-time " << (p.realtime_required ? "required" : "optional") << " (loop threads)\n";
+    }
     if (p.memory_limit_mb) s << "  memory limit " << *p.memory_limit_mb << " MiB\n";
     s << "  restart " << (p.restart.kind == RestartPolicy::Kind::kNever ? "never" : "on-failure");
     if (p.restart.kind == RestartPolicy::Kind::kOnFailure) {

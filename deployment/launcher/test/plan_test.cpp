@@ -54,6 +54,46 @@ TEST(Plan, SingleHostRunsEverythingAndLoopbackUsesShippedFiles) {
   EXPECT_EQ(build_plan(two_computers(), options(std::nullopt)).processes.size(), 2u);
 }
 
+std::string env_of(const ProcessPlan& p, const std::string& key) {
+  for (const auto& [k, v] : p.env) {
+    if (k == key) return v;
+  }
+  return "<unset>";
+}
+
+TEST(Plan, RealTimeSettingsTravelInTheEnvironmentForTheLoopThreads) {
+  auto d = parse_descriptor("name: s\ncomputers: [{name: sim}]\n"
+                            "partitions: [{name: rt, computer: sim, cpus: [1], priority: 80, lock_memory: true},\n"
+                            "             {name: soft, computer: sim, priority: 10, realtime: optional},\n"
+                            "             {name: plain, computer: sim}]\n"
+                            "processes: [{name: control, partition: rt, component: control},\n"
+                            "            {name: sensing, partition: soft, component: sensing},\n"
+                            "            {name: health, partition: plain, component: health}]\n", "s.yaml");
+  const auto plan = build_plan(d, options(std::nullopt));
+  ASSERT_EQ(plan.processes.size(), 3u);
+  const auto& rt = plan.processes[0];
+  EXPECT_EQ(env_of(rt, "MVIP_RT_PRIORITY"), "80");
+  EXPECT_EQ(env_of(rt, "MVIP_RT_CPUS"), "1");
+  EXPECT_EQ(env_of(rt, "MVIP_RT_MLOCK"), "1");
+  EXPECT_EQ(env_of(rt, "MVIP_RT_REQUIRED"), "required");
+  EXPECT_EQ(env_of(plan.processes[1], "MVIP_RT_PRIORITY"), "10");
+  EXPECT_EQ(env_of(plan.processes[1], "MVIP_RT_CPUS"), "<unset>");
+  EXPECT_EQ(env_of(plan.processes[1], "MVIP_RT_REQUIRED"), "optional");
+  EXPECT_EQ(env_of(plan.processes[2], "MVIP_RT_REQUIRED"), "<unset>");  // nothing asked: nothing said
+  EXPECT_NE(describe(plan).find("real-time required (loop threads)"), std::string::npos);
+}
+
+TEST(Plan, AnUnknownRealTimePolicyIsRefusedNamingTheField) {
+  try {
+    parse_descriptor("name: s\ncomputers: [{name: sim}]\npartitions: [{name: p, computer: sim, realtime: maybe}]\n"
+                     "processes: [{name: plant, partition: p, component: plant}]\n", "s.yaml");
+    FAIL() << "accepted realtime: maybe";
+  } catch (const DescriptorError& e) {
+    EXPECT_NE(std::string(e.what()).find("'maybe' is not a real-time policy (required or optional)"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Plan, AComputerWithoutProcessesGetsOnlyItsDdsFilesWhenAskedFor) {
   auto d = parse_descriptor(R"(name: g
 computers: [{name: a, interface: veth-a, address: 10.9.0.1}, {name: ground, interface: veth-g, address: 10.9.0.3}]

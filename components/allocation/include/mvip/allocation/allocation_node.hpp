@@ -1,50 +1,39 @@
-// The allocation component on the bus: mvip/wrench_command (+ mvip/mode_state)
-// -> AllocationStage -> mvip/coil_currents. Currents are computed and written
-// on the middleware's thread in the command reader's on_data_available
-// callback (lowest latency); the mode state is applied in its own callback;
-// health and loop statistics are published from housekeeping() on the main
-// thread. A mutex guards the stage between the three.
+// The allocation component on the bus: mvip/wrench_command (+ the newest
+// mvip/mode_state) -> AllocationStage -> mvip/coil_currents (+
+// mvip/monitor/coil_currents at 100 Hz), as a runtime::LoopRunner stage:
+// the stage runs on the loop thread only, the mode state reaches it through
+// a wait-free mailbox, and housekeeping assesses health from a copy of the
+// stage that the loop thread publishes at 100 Hz (runtime/loop_runner.hpp).
 #pragma once
 
-#include <memory>
-#include <mutex>
 #include <string>
-#include <vector>
 
 #include "mvip/allocation/allocation_stage.hpp"
-#include "mvip/runtime/health_reporter.hpp"
-#include "mvip/runtime/loop_statistics.hpp"
-#include "mvip/runtime/resend_answer.hpp"
-#include "mvip/runtime/node.hpp"
+#include "mvip/runtime/latest_input.hpp"
+#include "mvip/runtime/latest_value.hpp"
+#include "mvip/runtime/loop_runner.hpp"
 
 namespace mvip::allocation {
 
-class AllocationNode : public runtime::Node {
+class AllocationNode : public runtime::Node, private runtime::LoopStage<msg::WrenchCommand, msg::CoilCurrents> {
  public:
   AllocationNode(const runtime::NodeContext& context, const AllocationStageConfig& config = {});
 
   const std::string& name() const override { return name_; }
-  void housekeeping(std::uint64_t now_ns) override;
-  void stop(std::uint64_t now_ns) override;
-
-  // The callback bodies (public for hosts that poll instead).
-  void process_pending_commands();
-  void process_pending_mode_states();
+  void housekeeping(std::uint64_t now_ns) override { loop_.housekeeping(now_ns); }
+  void stop(std::uint64_t now_ns) override { loop_.stop(now_ns); }
 
  private:
+  void poll(std::uint64_t now_ns) override;
+  bool step(const msg::WrenchCommand& command, std::uint64_t now_ns, msg::CoilCurrents& out) override;
+  void publish_status(std::uint64_t now_ns) override;
+  void report(std::uint64_t now_ns, runtime::LoopReport& report) override;
+
   std::string name_;
-  std::mutex mutex_;
-  AllocationStage stage_;
-  runtime::LoopStatisticsTracker loop_;
-  std::vector<msg::WrenchCommand> commands_;
-  std::vector<msg::ModeState> mode_states_;
-  msg::CoilCurrents currents_;
-  runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
-  std::unique_ptr<bus::Writer<msg::CoilCurrents>> writer_;
-  runtime::HealthReporter health_;
-  // Readers last: destroyed first, so no callback outlives the members it uses.
-  std::unique_ptr<bus::Reader<msg::ModeState>> mode_reader_;
-  std::unique_ptr<bus::Reader<msg::WrenchCommand>> command_reader_;
+  AllocationStage stage_;  // loop thread
+  runtime::LatestValue<AllocationStage> status_;
+  runtime::LatestInput<msg::ModeState> mode_;
+  runtime::LoopRunner<msg::WrenchCommand, msg::CoilCurrents> loop_;  // last: its thread uses everything above
 };
 
 }  // namespace mvip::allocation

@@ -9,7 +9,8 @@
 //   }
 //
 // Exit codes: 0 clean stop, 2 bad options or configuration, 3 the network
-// configuration is not confined (refused), 1 anything else.
+// configuration is not confined (refused), 4 real-time settings required
+// and refused (realtime.hpp), 1 anything else.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,6 +1,8 @@
 // The shape every component takes on the bus. A Node owns its readers and
-// writers on a Participant it is given, reacts to data on the middleware's
-// threads (on_data_available) and does its periodic work in housekeeping().
+// writers on a Participant it is given and does its periodic work in
+// housekeeping(). A loop component (plant, sensing, control, allocation)
+// runs its loop on a thread of its own (loop_runner.hpp); the others react
+// to data on the middleware's threads (on_data_available).
 // It never knows whether its peers live in its own process: a deployment
 // may host one node per process or several on one participant.
 #pragma once
@@ -14,6 +16,7 @@
 
 #include "mvip/bus/participant.hpp"
 #include "mvip/core/platform_config.hpp"
+#include "mvip/runtime/realtime.hpp"
 
 namespace mvip::runtime {
 
@@ -33,7 +36,11 @@ struct NodeContext {
   bus::Participant& participant;
   const core::PlatformConfig& platform;
   std::string instance_name;
+  RealtimeSettings realtime{};  // for the node's loop thread(s), if it has any
 };
+
+// The loop period of the platform (1 / control.loop_rate_hz), in ns.
+std::uint64_t loop_period_ns(const core::PlatformConfig& platform);
 
 using NodeFactory = std::function<std::unique_ptr<Node>(const NodeContext&)>;
 

@@ -1,19 +1,14 @@
 // The sensing component on the bus: mvip/sensor_frame -> StateEstimator ->
-// mvip/state_estimate. Estimates are computed and written on the middleware's
-// thread in the reader's on_data_available callback (lowest latency); health
-// and loop statistics are published from housekeeping() on the main thread.
-// A mutex guards the estimator between the two.
+// mvip/state_estimate (+ mvip/monitor/state_estimate at 100 Hz), as a
+// runtime::LoopRunner stage: the estimator runs on the loop thread only;
+// housekeeping assesses health from a copy of it that the loop thread
+// publishes at 100 Hz (runtime/loop_runner.hpp).
 #pragma once
 
-#include <memory>
-#include <mutex>
 #include <string>
-#include <vector>
 
-#include "mvip/runtime/health_reporter.hpp"
-#include "mvip/runtime/loop_statistics.hpp"
-#include "mvip/runtime/resend_answer.hpp"
-#include "mvip/runtime/node.hpp"
+#include "mvip/runtime/latest_value.hpp"
+#include "mvip/runtime/loop_runner.hpp"
 #include "mvip/sensing/sensing_health.hpp"
 #include "mvip/sensing/state_estimator.hpp"
 
@@ -24,31 +19,31 @@ struct SensingOptions {
   SensingHealthConfig health;
 };
 
-class SensingNode : public runtime::Node {
+class SensingNode : public runtime::Node, private runtime::LoopStage<msg::SensorFrame, msg::StateEstimate> {
  public:
   SensingNode(const runtime::NodeContext& context, const SensingOptions& options = {});
 
   const std::string& name() const override { return name_; }
-  void housekeeping(std::uint64_t now_ns) override;
-  void stop(std::uint64_t now_ns) override;
-
-  // Takes and processes every pending frame (the callback body; public for
-  // hosts that poll instead).
-  void process_pending();
+  void housekeeping(std::uint64_t now_ns) override { loop_.housekeeping(now_ns); }
+  void stop(std::uint64_t now_ns) override { loop_.stop(now_ns); }
 
  private:
+  // What housekeeping assesses: the estimator and when it last took a frame.
+  struct Status {
+    StateEstimator estimator;
+    std::uint64_t last_frame_ns = 0;
+  };
+
+  bool step(const msg::SensorFrame& frame, std::uint64_t now_ns, msg::StateEstimate& out) override;
+  void publish_status(std::uint64_t now_ns) override;
+  void report(std::uint64_t now_ns, runtime::LoopReport& report) override;
+
   std::string name_;
-  std::mutex mutex_;
-  StateEstimator estimator_;
-  SensingHealthMonitor health_monitor_;
-  runtime::LoopStatisticsTracker loop_;
-  std::uint64_t last_frame_ns_ = 0;
-  std::vector<msg::SensorFrame> frames_;
-  msg::StateEstimate estimate_;
-  runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
-  std::unique_ptr<bus::Writer<msg::StateEstimate>> writer_;
-  runtime::HealthReporter health_;
-  std::unique_ptr<bus::Reader<msg::SensorFrame>> reader_;  // last: destroyed first, so no callback outlives the members it uses
+  StateEstimator estimator_;       // loop thread
+  std::uint64_t last_frame_ns_ = 0;  // loop thread
+  runtime::LatestValue<Status> status_;
+  SensingHealthMonitor health_monitor_;  // housekeeping thread
+  runtime::LoopRunner<msg::SensorFrame, msg::StateEstimate> loop_;  // last: its thread uses everything above
 };
 
 }  // namespace mvip::sensing

@@ -32,6 +32,10 @@ struct Partition {
   std::vector<int> cpus;                     // empty: no affinity
   std::optional<int> priority;               // SCHED_FIFO 1..99; empty: normal scheduling
   std::optional<std::uint64_t> memory_limit_mb;  // RLIMIT_AS; empty: none
+  bool lock_memory = false;                  // mlockall + pre-faulted loop stacks
+  // What a process does when cpus / priority / lock_memory cannot be had:
+  // refuse to start (required) or warn and run on (optional).
+  bool realtime_required = true;
   std::string dds = "fast";                  // fast | cyclone
   std::uint32_t domain = 0;
   std::vector<std::string> dds_partitions;

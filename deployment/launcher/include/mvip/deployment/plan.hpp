@@ -20,10 +20,14 @@ struct ProcessPlan {
   std::string computer;
   std::vector<std::string> components;
   std::vector<std::string> argv;                         // argv[0]: the executable
-  std::vector<std::pair<std::string, std::string>> env;  // the DDS configuration it must use
+  // The DDS configuration it must use, and the real-time settings its loop
+  // threads apply to themselves (MVIP_RT_*, runtime/realtime.hpp).
+  std::vector<std::pair<std::string, std::string>> env;
   std::vector<int> cpus;
   std::optional<int> priority;
-  std::optional<std::uint64_t> memory_limit_mb;
+  bool lock_memory = false;
+  bool realtime_required = true;
+  std::optional<std::uint64_t> memory_limit_mb;  // applied by the launcher (RLIMIT_AS)
   RestartPolicy restart;
   std::string log_path;
 };

@@ -1,7 +1,9 @@
-// CPU affinity, real-time priority and memory limit of a started process,
-// applied from the launcher by pid. Each setting that the system refuses
-// (no CAP_SYS_NICE, CPU not present, ...) comes back as a message that says
-// so and why; the process runs on without it.
+// The memory limit (RLIMIT_AS) of a started process, applied from the
+// launcher by pid; a refusal comes back as a message that says so and why,
+// and the process runs on without it. CPU affinity, SCHED_FIFO priority and
+// memory locking are not applied here: the process applies them to its own
+// loop threads from MVIP_RT_* (runtime/realtime.hpp), since from here they
+// raced the process's thread creation and reached only its main thread.
 #pragma once
 
 #include <sys/types.h>

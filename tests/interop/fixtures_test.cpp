@@ -104,11 +104,11 @@ TEST(FirstMismatch, NamesTheFieldOfAOneBitNaNPayloadChange) {
 
 TEST(FirstMismatch, TellsNegativeZeroFromZeroInNestedFields) {
   msg::HealthStatus a, b;
-  a.loop.latency_p99_us = 0.0;
-  b.loop.latency_p99_us = -0.0;
+  a.loop.last_second_p99_us = 0.0;
+  b.loop.last_second_p99_us = -0.0;
   const auto m = first_mismatch(a, b);
   ASSERT_TRUE(m.has_value());
-  EXPECT_NE(m->find("HealthStatus.loop.latency_p99_us"), std::string::npos) << *m;
+  EXPECT_NE(m->find("HealthStatus.loop.last_second_p99_us"), std::string::npos) << *m;
 }
 
 TEST(FirstMismatch, NamesMatrixElementByRowAndColumn) {

@@ -17,7 +17,7 @@ V ramp(double start) {
 }
 
 msg::LoopStatistics loop_stats(std::uint64_t base) {
-  return {base + 1, base + 2, 3.5, 4.25, 5.125, 6.0625};
+  return {base + 1, base + 2, 3.5, 4.25, base + 3, 2000, 7, 5.125, 6.0625, 7.75, 8.5, -1.0};
 }
 
 std::string filled(std::size_t n, char first) {
@@ -42,7 +42,7 @@ msg::HealthStatus health_status() {
   std::vector<std::uint32_t> codes(msg::kFaultCodesMax);
   std::iota(codes.begin(), codes.end(), 1001u);
   return {filled(msg::kComponentNameMax, 'a'), 51, msg::ComponentState::kDegraded, msg::Mode::kCalibrate, 52, 0xa5a5,
-          0x5a, loop_stats(53), codes, filled(msg::kDetailMax, 'K')};
+          0x5a, loop_stats(53), 153.25, codes, filled(msg::kDetailMax, 'K')};
 }
 msg::ModeCommand mode_command() { return {61, msg::Mode::kLevitate, filled(msg::kIssuerMax, 'g'), 62, 2.75}; }
 msg::CommandAck command_ack() {

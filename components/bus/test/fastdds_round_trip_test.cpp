@@ -13,7 +13,7 @@ namespace {
 using namespace bustest;
 
 msg::LoopStatistics loop_stats(double base) {
-  return {7001, 17, base + 0.25, base + 1.5, base + 2.75, base + 3.125};
+  return {7001, 17, base + 0.25, base + 1.5, 7002, 1999, 3, base + 2.75, base + 3.125, base + 4.5, base + 5.0625, base - 1.0};
 }
 template <class V>
 V ramp(double start, double step) {
@@ -37,7 +37,7 @@ msg::CoilCurrents sample_of(TypeTag<msg::CoilCurrents>) {
 }
 msg::HealthStatus sample_of(TypeTag<msg::HealthStatus>) {
   return {"control", 15, msg::ComponentState::kDegraded, msg::Mode::kCalibrate, 16, 0xdeadbeef, 0xef,
-          loop_stats(4.0), {3, 1, 4, 1, 5}, std::string(msg::kDetailMax, 'd')};  // detail exactly at its bound
+          loop_stats(4.0), 37.5, {3, 1, 4, 1, 5}, std::string(msg::kDetailMax, 'd')};  // detail exactly at its bound
 }
 msg::ModeCommand sample_of(TypeTag<msg::ModeCommand>) {
   return {42, msg::Mode::kLevitate, "ground", 43, 2.5};

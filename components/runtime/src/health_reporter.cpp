@@ -1,5 +1,7 @@
 #include "mvip/runtime/health_reporter.hpp"
 
+#include <time.h>
+
 #include <cstdlib>
 #include <string>
 
@@ -20,10 +22,31 @@ std::uint32_t restart_count_from_environment() {
   return (*end == '\0' && n <= 1'000'000ul) ? static_cast<std::uint32_t>(n) : 0;  // garbage: not a restart
 }
 
+double CpuShareMeter::sample(std::uint64_t wall_ns, std::uint64_t cpu_ns) {
+  if (!have_mark_ || wall_ns < mark_wall_ns_ || cpu_ns < mark_cpu_ns_) {  // first, or a clock went back: restart
+    have_mark_ = true;
+    mark_wall_ns_ = wall_ns;
+    mark_cpu_ns_ = cpu_ns;
+    return percent_;
+  }
+  if (wall_ns - mark_wall_ns_ < min_interval_ns_) return percent_;  // too short to say anything steady
+  percent_ = 100.0 * static_cast<double>(cpu_ns - mark_cpu_ns_) / static_cast<double>(wall_ns - mark_wall_ns_);
+  mark_wall_ns_ = wall_ns;
+  mark_cpu_ns_ = cpu_ns;
+  return percent_;
+}
+
+std::uint64_t process_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec);
+}
+
 HealthReporter::HealthReporter(bus::Participant& participant, std::string component_name, std::uint64_t period_ns)
-    : writer_(participant.create_writer(bus::topics::kHealthStatus)), period_ns_(period_ns) {
+    : writer_(participant.create_writer(bus::topics::kHealthStatus)), period_ns_(period_ns), process_cpu_(period_ns) {
   status_.component_name = std::move(component_name);
   status_.coil_health_mask = 0xFF;
+  status_.process_cpu_percent = -1.0;
   const std::uint32_t restarts = restart_count_from_environment();
   if (restarts > 0) restart_note_ = " [restart " + std::to_string(restarts) + "]";
   status_.detail = restart_note_.empty() ? std::string() : restart_note_.substr(1);
@@ -59,6 +82,7 @@ void HealthReporter::set_loop(const msg::LoopStatistics& loop) { status_.loop = 
 
 bool HealthReporter::tick(std::uint64_t now_ns) {
   if (!changed_ && now_ns - last_sent_ns_ < period_ns_) return false;
+  status_.process_cpu_percent = process_cpu_.sample(now_ns, process_cpu_ns());
   status_.stamp_ns = now_ns;
   ++status_.heartbeat;
   writer_->write(status_);

@@ -16,22 +16,41 @@ double age_s(std::uint64_t heard_ns, std::uint64_t now_ns) {
   return now_ns > heard_ns ? static_cast<double>(now_ns - heard_ns) * 1e-9 : 0.0;
 }
 
+// The loop's last complete second: what it does now, not since boot.
 std::string format_loop(const msg::LoopStatistics& l) {
   if (l.cycles == 0) return "-";
-  return fmt::format("{} cyc, {} miss, p50 {:.1f} p99 {:.1f} max {:.1f} us", l.cycles, l.deadline_misses,
-                     l.latency_p50_us, l.latency_p99_us, l.latency_max_us);
+  std::string out = fmt::format("{} cyc, {} miss", l.cycles, l.deadline_misses);
+  if (l.last_second_cycles == 0) return out + "; last s: -";
+  out += fmt::format("; last s: {} cyc, {} miss, p50 {:.1f} p99 {:.1f} p99.9 {:.1f} max {:.1f} us", l.last_second_cycles,
+                     l.last_second_misses, l.last_second_p50_us, l.last_second_p99_us, l.last_second_p999_us,
+                     l.last_second_max_us);
+  if (l.loop_thread_cpu_percent >= 0.0) out += fmt::format(", loop thread {:.1f} % CPU", l.loop_thread_cpu_percent);
+  return out;
 }
+
+std::string format_cpu(double percent) { return percent < 0.0 ? "-" : fmt::format("{:.1f} %", percent); }
 
 std::string format_component(const HeardHealth& h, std::uint64_t now_ns) {
   const auto& s = h.status;
-  return fmt::format("  {:<12} {:<9} {:>6.1f} s {:>7}  {:<32}  {}{}\n", s.component_name, msg::to_string(s.state),
-                     age_s(h.heard_ns, now_ns), s.heartbeat, s.detail, format_loop(s.loop),
-                     h.writer_alive ? "" : "  [writer gone]");
+  return fmt::format("  {:<12} {:<9} {:>6.1f} s {:>7} {:>7}  {:<32}  {}{}\n", s.component_name, msg::to_string(s.state),
+                     age_s(h.heard_ns, now_ns), s.heartbeat, format_cpu(s.process_cpu_percent), s.detail,
+                     format_loop(s.loop), h.writer_alive ? "" : "  [writer gone]");
 }
 
 nlohmann::json loop_json(const msg::LoopStatistics& l) {
-  return {{"cycles", l.cycles}, {"deadline_misses", l.deadline_misses}, {"period_jitter_rms_us", l.period_jitter_rms_us},
-          {"latency_p50_us", l.latency_p50_us}, {"latency_p99_us", l.latency_p99_us}, {"latency_max_us", l.latency_max_us}};
+  return {{"cycles", l.cycles},
+          {"deadline_misses", l.deadline_misses},
+          {"period_jitter_rms_us", l.period_jitter_rms_us},
+          {"latency_max_us", l.latency_max_us},
+          {"last_second",
+           {{"end_ns", l.last_second_end_ns},
+            {"cycles", l.last_second_cycles},
+            {"deadline_misses", l.last_second_misses},
+            {"latency_p50_us", l.last_second_p50_us},
+            {"latency_p99_us", l.last_second_p99_us},
+            {"latency_p999_us", l.last_second_p999_us},
+            {"latency_max_us", l.last_second_max_us},
+            {"loop_thread_cpu_percent", l.loop_thread_cpu_percent}}}};
 }
 
 nlohmann::json ack_json(const msg::CommandAck& a) {
@@ -81,8 +100,8 @@ std::string format_status(const ConsoleState& state, std::uint64_t now_ns) {
   } else {
     out += "mode         unknown (no ModeState heard: is mvip-health running?)\n";
   }
-  out += fmt::format("\ncomponents ({})\n  {:<12} {:<9} {:>8} {:>7}  {:<32}  {}\n", state.components().size(),
-                     "name", "state", "heard", "beat", "detail", "loop");
+  out += fmt::format("\ncomponents ({})\n  {:<12} {:<9} {:>8} {:>7} {:>7}  {:<32}  {}\n", state.components().size(),
+                     "name", "state", "heard", "beat", "cpu", "detail", "loop");
   for (const auto& [name, heard] : state.components()) out += format_component(heard, now_ns);
   auto acks = state.acks();
   if (acks.size() > kStatusAcks) acks.erase(acks.begin(), acks.end() - static_cast<std::ptrdiff_t>(kStatusAcks));
@@ -104,7 +123,8 @@ nlohmann::json status_json(const ConsoleState& state, std::uint64_t now_ns) {
     j["components"].push_back({{"name", name}, {"state", msg::to_string(h.status.state)},
                                {"mode", msg::to_string(h.status.mode)}, {"heartbeat", h.status.heartbeat},
                                {"heard_s_ago", age_s(h.heard_ns, now_ns)}, {"detail", h.status.detail},
-                               {"writer_alive", h.writer_alive}, {"loop", loop_json(h.status.loop)}});
+                               {"writer_alive", h.writer_alive}, {"process_cpu_percent", h.status.process_cpu_percent},
+                               {"loop", loop_json(h.status.loop)}});
   }
   j["acks"] = nlohmann::json::array();
   for (const auto& a : state.acks()) j["acks"].push_back(ack_json(a));

@@ -67,6 +67,7 @@ TelemetryLimits::TelemetryLimits(TelemetryLimitsConfig config) : config_(config)
   }
   require_bounds(config.angle_warn_rad, config.angle_alarm_rad, "angle");
   require_bounds(config.current_warn_fraction * config.current_limit_a, config.current_limit_a, "current");
+  require_bounds(config.miss_rate_warn, config.miss_rate_alarm, "miss_rate");
   if (!(config.stale_after_s > 0.0 && std::isfinite(config.stale_after_s))) {
     throw std::invalid_argument(fmt::format("TelemetryLimitsConfig.stale_after_s must be positive (got {})",
                                             config.stale_after_s));
@@ -95,8 +96,12 @@ LimitAssessment TelemetryLimits::assess(const msg::PlatformTelemetry& t, double 
          fmt::format("|I{}| {:.3f} A = {:.0f} % of {:.2f} A", c + 1, v, 100.0 * v / config_.current_limit_a,
                      config_.current_limit_a));
   }
-  a.loop = t.loop.deadline_misses > 0 ? Level::kWarn : Level::kOk;
-  flag(a, a.loop, "deadline misses", fmt::format("{} deadline misses", t.loop.deadline_misses));
+  const auto& l = t.loop;
+  const double miss_rate = l.last_second_cycles > 0 ? static_cast<double>(l.last_second_misses) / l.last_second_cycles : 0.0;
+  a.loop = miss_rate > config_.miss_rate_alarm ? Level::kAlarm : miss_rate > config_.miss_rate_warn ? Level::kWarn : Level::kOk;
+  flag(a, a.loop, "deadline misses",
+       fmt::format("{} of {} cycles late in the last second ({:.2g} > {:.2g})", l.last_second_misses,
+                   l.last_second_cycles, miss_rate, a.loop == Level::kAlarm ? config_.miss_rate_alarm : config_.miss_rate_warn));
   a.stale = age_s > config_.stale_after_s ? Level::kAlarm : Level::kOk;
   flag(a, a.stale, "telemetry", fmt::format("stale: last heard {:.1f} s ago (> {:.1f} s)", age_s, config_.stale_after_s));
   return a;

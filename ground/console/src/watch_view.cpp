@@ -50,9 +50,11 @@ std::string telemetry_block(const HeardTelemetry& heard, const TelemetryLimits& 
                                 age, marker(a.stale));
   out += pose_rows(t, a) + "\n" + current_rows(t, a);
   out += fmt::format("power  {:.2f} W\n", t.power_w);
-  out += fmt::format("loop   {} cycles, {} deadline misses, jitter {:.1f} us, latency p50 {:.1f} p99 {:.1f} max {:.1f} us{}\n",
-                     l.cycles, l.deadline_misses, l.period_jitter_rms_us, l.latency_p50_us, l.latency_p99_us,
-                     l.latency_max_us, marker(a.loop));
+  out += fmt::format("loop   {} cycles, {} deadline misses, jitter {:.1f} us since start; last second {} cycles, "
+                     "{} late, latency p50 {:.1f} p99 {:.1f} p99.9 {:.1f} max {:.1f} us{}\n",
+                     l.cycles, l.deadline_misses, l.period_jitter_rms_us, l.last_second_cycles, l.last_second_misses,
+                     l.last_second_p50_us, l.last_second_p99_us, l.last_second_p999_us, l.last_second_max_us,
+                     marker(a.loop));
   out += fmt::format("\nlimits: {}\n", a.flags.empty() ? "all ok" : std::to_string(a.flags.size()) + " flagged");
   for (const auto& f : a.flags) out += fmt::format("  {:<5} {:<16} {}\n", to_string(f.level), f.quantity, f.text);
   return out;

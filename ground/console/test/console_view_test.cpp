@@ -111,6 +111,38 @@ TEST(StatusView, ScreenAndJsonCarryModeComponentsCoilsAndAcks) {
   EXPECT_EQ(j["acks"][0]["reason"], "busy");
 }
 
+TEST(StatusView, ShowsEachProcessCpuAndTheLoopsLastSecond) {
+  ConsoleState s;
+  auto control = health("control", msg::ComponentState::kNominal);
+  control.process_cpu_percent = 12.5;
+  control.loop.cycles = 8000;
+  control.loop.deadline_misses = 3;
+  control.loop.last_second_cycles = 2000;
+  control.loop.last_second_misses = 1;
+  control.loop.last_second_p50_us = 41.0;
+  control.loop.last_second_p99_us = 88.0;
+  control.loop.last_second_p999_us = 140.0;
+  control.loop.last_second_max_us = 520.0;
+  control.loop.loop_thread_cpu_percent = 4.2;
+  s.on_health(control, kSecond);
+  auto calibration = health("calibration", msg::ComponentState::kNominal);
+  calibration.process_cpu_percent = -1.0;  // not measured yet
+  s.on_health(calibration, kSecond);
+  const auto text = format_status(s, kSecond);
+  EXPECT_NE(text.find("12.5 %"), std::string::npos) << text;
+  EXPECT_NE(text.find("8000 cyc, 3 miss; last s: 2000 cyc, 1 miss, p50 41.0 p99 88.0 p99.9 140.0 max 520.0 us, "
+                      "loop thread 4.2 % CPU"),
+            std::string::npos)
+      << text;
+  const auto j = status_json(s, kSecond);
+  const auto& c = j["components"][1];  // components are listed by name
+  ASSERT_EQ(c["name"], "control");
+  EXPECT_DOUBLE_EQ(c["process_cpu_percent"].get<double>(), 12.5);
+  EXPECT_EQ(c["loop"]["last_second"]["deadline_misses"], 1);
+  EXPECT_DOUBLE_EQ(c["loop"]["last_second"]["latency_p999_us"].get<double>(), 140.0);
+  EXPECT_DOUBLE_EQ(j["components"][0]["process_cpu_percent"].get<double>(), -1.0);
+}
+
 TEST(StatusView, WithoutModeStateTheScreenSaysSo) {
   EXPECT_NE(format_status(ConsoleState{}, 0).find("no ModeState heard"), std::string::npos);
   EXPECT_TRUE(status_json(ConsoleState{}, 0)["mode"].is_null());

@@ -66,11 +66,26 @@ TEST(TelemetryLimits, CurrentsWarnAbove80PercentAndAlarmAtThePlatformLimit) {
   EXPECT_EQ(a.flags[1].text, "|I8| 3.000 A = 100 % of 3.00 A");
 }
 
-TEST(TelemetryLimits, DeadlineMissesWarnAndOldTelemetryIsStale) {
+TEST(TelemetryLimits, TheLastSecondsMissRateWarnsAboveTheTargetAndAlarmsAboveFdirsThreshold) {
   msg::PlatformTelemetry t;
-  t.loop.deadline_misses = 1;
+  t.loop.deadline_misses = 5000;  // long ago: the cumulative count alone flags nothing
+  t.loop.last_second_cycles = 2000;
   const auto limits = shipped_limits();
-  EXPECT_EQ(limits.assess(t, 0.4).loop, Level::kWarn);
+  EXPECT_EQ(limits.assess(t, 0.0).loop, Level::kOk);
+  t.loop.last_second_misses = 1;  // 5e-4 > 1e-4
+  auto a = limits.assess(t, 0.0);
+  EXPECT_EQ(a.loop, Level::kWarn);
+  ASSERT_EQ(a.flags.size(), 1u);
+  EXPECT_EQ(a.flags[0].text, "1 of 2000 cycles late in the last second (0.0005 > 0.0001)");
+  t.loop.last_second_misses = 20;  // exactly FDIR's 1 %: still a warning
+  EXPECT_EQ(limits.assess(t, 0.0).loop, Level::kWarn);
+  t.loop.last_second_misses = 21;
+  EXPECT_EQ(limits.assess(t, 0.0).loop, Level::kAlarm);
+}
+
+TEST(TelemetryLimits, OldTelemetryIsStale) {
+  msg::PlatformTelemetry t;
+  const auto limits = shipped_limits();
   EXPECT_EQ(limits.assess(t, 0.4).stale, Level::kOk);
   EXPECT_EQ(limits.assess(t, 0.6).stale, Level::kAlarm);
 }

@@ -67,13 +67,21 @@ struct LoopStatistics {  // common.idl
   std::uint64_t cycles = 0;
   std::uint64_t deadline_misses = 0;
   double period_jitter_rms_us = 0.0;
-  double latency_p50_us = 0.0;
-  double latency_p99_us = 0.0;
   double latency_max_us = 0.0;
+  std::uint64_t last_second_end_ns = 0;
+  std::uint32_t last_second_cycles = 0;
+  std::uint32_t last_second_misses = 0;
+  double last_second_p50_us = 0.0;
+  double last_second_p99_us = 0.0;
+  double last_second_p999_us = 0.0;
+  double last_second_max_us = 0.0;
+  double loop_thread_cpu_percent = 0.0;
   bool operator==(const LoopStatistics&) const = default;
 };
-#define MVIP_LOOP_STATISTICS_FIELDS(F) \
-  F(cycles) F(deadline_misses) F(period_jitter_rms_us) F(latency_p50_us) F(latency_p99_us) F(latency_max_us)
+#define MVIP_LOOP_STATISTICS_FIELDS(F)                                                          \
+  F(cycles) F(deadline_misses) F(period_jitter_rms_us) F(latency_max_us) F(last_second_end_ns) \
+  F(last_second_cycles) F(last_second_misses) F(last_second_p50_us) F(last_second_p99_us)       \
+  F(last_second_p999_us) F(last_second_max_us) F(loop_thread_cpu_percent)
 
 struct SensorFrame {  // sensor_frame.idl
   std::uint64_t seq = 0;
@@ -140,13 +148,14 @@ struct HealthStatus {  // health_status.idl; keyed by component_name
   std::uint32_t fault_bits = 0;
   std::uint8_t coil_health_mask = 0;
   LoopStatistics loop;
+  double process_cpu_percent = 0.0;
   std::vector<std::uint32_t> fault_codes;
   std::string detail;
   bool operator==(const HealthStatus&) const = default;
 };
 #define MVIP_HEALTH_STATUS_FIELDS(F)                                                      \
   F(component_name) F(stamp_ns) F(state) F(mode) F(heartbeat) F(fault_bits) F(coil_health_mask) \
-  F(loop) F(fault_codes) F(detail)
+  F(loop) F(process_cpu_percent) F(fault_codes) F(detail)
 
 struct ModeCommand {  // mode.idl
   std::uint64_t command_id = 0;

@@ -23,6 +23,11 @@ struct TelemetryLimitsConfig {
   double current_limit_a = 2.0;        // the allocator clamps here (saturation)
   double current_warn_fraction = 0.8;  // WARN above 80 %, ALARM at 100 %
   double stale_after_s = 0.5;          // 25 periods of the 50 Hz telemetry
+  // Control's deadline misses over the last complete second, as a fraction
+  // of its cycles: WARN above the loop's design target, ALARM above health's
+  // FDIR threshold (FaultMonitorConfig::miss_rate_threshold: DEGRADED, event 310).
+  double miss_rate_warn = 1e-4;
+  double miss_rate_alarm = 1e-2;
 };
 
 // The limits of a platform: stroke and rotation fractions, its current limit.
@@ -37,7 +42,7 @@ struct LimitFlag {
 struct LimitAssessment {
   std::array<Level, 6> pose{};     // x y z rx ry rz
   std::array<Level, 8> current{};  // coils 1..8
-  Level loop = Level::kOk;         // deadline misses
+  Level loop = Level::kOk;         // last second's deadline-miss rate
   Level stale = Level::kOk;        // telemetry age
   std::vector<LimitFlag> flags;    // every level above ok, in row order
   Level worst() const;

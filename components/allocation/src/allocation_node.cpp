@@ -10,6 +10,7 @@ AllocationNode::AllocationNode(const runtime::NodeContext& ctx, const Allocation
       stage_(ctx.platform, config),
       loop_(static_cast<std::uint64_t>(1e9 / ctx.platform.control.loop_rate_hz)),
       writer_(ctx.participant.create_writer(bus::topics::kCoilCurrents)),
+      monitor_writer_(ctx.participant.create_writer(bus::topics::kCoilCurrentsMonitor)),
       health_(ctx.participant, ctx.instance_name),
       mode_reader_(ctx.participant.create_reader(bus::topics::kModeState)),
       command_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommand)) {
@@ -37,6 +38,7 @@ void AllocationNode::process_pending_commands() {
     const auto outcome = stage_.allocate(command, runtime::monotonic_ns(), currents_);
     if (outcome != CommandOutcome::kAllocated && outcome != CommandOutcome::kZeroLocked) continue;
     writer_->write(currents_);
+    if (++outputs_ % 20 == 0) monitor_writer_->write(currents_);
     resend_.answered(command.seq);
     loop_.record(command.stamp_ns, runtime::monotonic_ns());
   }

@@ -21,6 +21,7 @@ ControlNode::ControlNode(const runtime::NodeContext& ctx, const ControlLawConfig
       supervisor_(supervisor),
       loop_(loop_period_ns(ctx.platform)),
       command_writer_(ctx.participant.create_writer(bus::topics::kWrenchCommand)),
+      monitor_writer_(ctx.participant.create_writer(bus::topics::kWrenchCommandMonitor)),
       telemetry_writer_(ctx.participant.create_writer(bus::topics::kPlatformTelemetry)),
       health_(ctx.participant, ctx.instance_name),
       mode_reader_(ctx.participant.create_reader(bus::topics::kModeState)),
@@ -47,6 +48,7 @@ void ControlNode::process_pending_estimates() {
     const auto outcome = law_.step(estimate, runtime::monotonic_ns(), command_);
     if (outcome != StepOutcome::kCommanded && outcome != StepOutcome::kZeroLocked) continue;
     command_writer_->write(command_);
+    if (++outputs_ % 20 == 0) monitor_writer_->write(command_);
     resend_.answered(estimate.seq);
     loop_.record(estimate.stamp_ns, runtime::monotonic_ns());
     // After the command, so telemetry never delays the loop's output. The

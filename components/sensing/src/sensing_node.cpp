@@ -18,6 +18,7 @@ SensingNode::SensingNode(const runtime::NodeContext& ctx, const SensingOptions& 
       health_monitor_(options.health),
       loop_(loop_period_ns(ctx.platform)),
       writer_(ctx.participant.create_writer(bus::topics::kStateEstimate)),
+      monitor_writer_(ctx.participant.create_writer(bus::topics::kStateEstimateMonitor)),
       health_(ctx.participant, ctx.instance_name),
       reader_(ctx.participant.create_reader(bus::topics::kSensorFrame)) {
   frames_.reserve(256);  // take() appends at most 256: no allocation in the callback
@@ -32,6 +33,7 @@ void SensingNode::process_pending() {
     if (resend_.answer_repeat(frame.seq, *writer_, estimate_)) continue;
     if (!estimator_.update(frame, estimate_)) continue;
     writer_->write(estimate_);
+    if (++outputs_ % 20 == 0) monitor_writer_->write(estimate_);
     resend_.answered(frame.seq);
     const std::uint64_t done = runtime::monotonic_ns();
     loop_.record(frame.stamp_ns, done);

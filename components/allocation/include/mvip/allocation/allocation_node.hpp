@@ -41,6 +41,10 @@ class AllocationNode : public runtime::Node {
   msg::CoilCurrents currents_;
   runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   std::unique_ptr<bus::Writer<msg::CoilCurrents>> writer_;
+  // Interim until the loop runtime writes it off the loop thread: every 20th
+  // output again on the 100 Hz monitor topic, for health's FDIR.
+  std::unique_ptr<bus::Writer<msg::CoilCurrents>> monitor_writer_;
+  std::uint64_t outputs_ = 0;
   runtime::HealthReporter health_;
   // Readers last: destroyed first, so no callback outlives the members it uses.
   std::unique_ptr<bus::Reader<msg::ModeState>> mode_reader_;

@@ -59,6 +59,10 @@ class ControlNode : public runtime::Node {
   runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   msg::PlatformTelemetry telemetry_;
   std::unique_ptr<bus::Writer<msg::WrenchCommand>> command_writer_;
+  // Interim until the loop runtime writes it off the loop thread: every 20th
+  // output again on the 100 Hz monitor topic, for health's FDIR.
+  std::unique_ptr<bus::Writer<msg::WrenchCommand>> monitor_writer_;
+  std::uint64_t outputs_ = 0;
   std::unique_ptr<bus::Writer<msg::PlatformTelemetry>> telemetry_writer_;
   runtime::HealthReporter health_;
   // Readers last: destroyed first, so no callback outlives the members it uses.

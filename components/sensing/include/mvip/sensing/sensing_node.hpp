@@ -47,6 +47,10 @@ class SensingNode : public runtime::Node {
   msg::StateEstimate estimate_;
   runtime::ResendAnswer resend_;  // lock-step: answer a resent input again
   std::unique_ptr<bus::Writer<msg::StateEstimate>> writer_;
+  // Interim until the loop runtime writes it off the loop thread: every 20th
+  // output again on the 100 Hz monitor topic, for health's FDIR.
+  std::unique_ptr<bus::Writer<msg::StateEstimate>> monitor_writer_;
+  std::uint64_t outputs_ = 0;
   runtime::HealthReporter health_;
   std::unique_ptr<bus::Reader<msg::SensorFrame>> reader_;  // last: destroyed first, so no callback outlives the members it uses
 };

@@ -18,6 +18,9 @@ const FaultMonitorConfig& validated(const FaultMonitorConfig& c) {
   if (!(c.stroke_fraction > 0.0 && c.stroke_fraction <= 1.0)) throw bad("stroke_fraction must be in (0, 1]");
   if (!(c.residual_force_n > 0.0)) throw bad("residual_force_n must be > 0");
   if (!(c.residual_torque_nm > 0.0)) throw bad("residual_torque_nm must be > 0");
+  if (!(c.miss_rate_threshold >= 0.0 && c.miss_rate_threshold < 1.0)) throw bad("miss_rate_threshold must be in [0, 1)");
+  if (c.miss_rate_min_cycles == 0) throw bad("miss_rate_min_cycles must be > 0");
+  if (c.loop_stats_max_age_ns == 0) throw bad("loop_stats_max_age_ns must be > 0");
   return c;
 }
 

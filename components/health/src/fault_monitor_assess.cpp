@@ -28,6 +28,7 @@ FdirAssessment FaultMonitor::assess(msg::Mode mode, std::uint64_t now_ns) {
   out.controllable = core::spans_all_wrenches(c_k_, core::CoilMask(out.coil_health_mask));
   out.lost = find_lost(mode, now_ns);
   out.loop_idle_reason = idle_streams(now_ns);
+  out.late_loops = find_late_loops();
   out.near_stroke_limit = near_stroke();
 
   std::vector<std::string> reasons;
@@ -54,6 +55,13 @@ FdirAssessment FaultMonitor::assess(msg::Mode mode, std::uint64_t now_ns) {
     lost_now.insert(name);
     if (!prev_lost_.count(name)) emit(out, msg::Severity::kError, 300, "component lost: " + l, now_ns);
   }
+  std::set<std::string> late_now;
+  for (const auto& l : out.late_loops) {
+    const std::string name = l.substr(0, l.find(':'));
+    late_now.insert(name);
+    if (!prev_late_.count(name)) emit(out, msg::Severity::kWarning, 310, "loop missing deadlines: " + l, now_ns);
+  }
+  prev_late_ = std::move(late_now);
   if (out.near_stroke_limit && !prev_near_stroke_) {
     emit(out, msg::Severity::kWarning, 500, "floater near the stroke limit", now_ns);
   }
@@ -79,7 +87,7 @@ std::vector<std::string> FaultMonitor::find_lost(msg::Mode mode, std::uint64_t n
       lost.push_back(name + ": reports FAULT (" + it->second.status.detail + ")");
     }
   }
-  // The 2 kHz streams matter only while the coils carry the floater.
+  // The loop streams matter only while the coils carry the floater.
   if (!is_floating(mode)) {
     floating_since_.reset();
     return lost;
@@ -102,6 +110,31 @@ std::string FaultMonitor::idle_streams(std::uint64_t now_ns) const {
     out += (out.empty() ? "" : ", ") + std::string(s.name) + (s.received_ns ? " silent" : " never heard");
   }
   return out;
+}
+
+// A loop that misses its deadline delivers late, not never: control still
+// acts, on a staler state (one period more delay). That is a degraded loop,
+// not a lost one, so the consequence is a warning and DEGRADED; if lateness
+// grows into silence or the floater drifts, the lock rules above act
+// (docs/operations.md, "FDIR rules").
+std::vector<std::string> FaultMonitor::find_late_loops() const {
+  std::vector<std::string> late;
+  for (const auto& name : config_.loop_components) {
+    const auto it = components_.find(name);
+    if (it == components_.end() || it->second.liveliness_lost) continue;
+    const msg::HealthStatus& s = it->second.status;
+    const msg::LoopStatistics& l = s.loop;
+    if (l.last_second_end_ns == 0 || l.last_second_cycles < config_.miss_rate_min_cycles) continue;
+    if (s.stamp_ns > l.last_second_end_ns && s.stamp_ns - l.last_second_end_ns > config_.loop_stats_max_age_ns) continue;
+    const double rate = static_cast<double>(l.last_second_misses) / static_cast<double>(l.last_second_cycles);
+    if (rate <= config_.miss_rate_threshold) continue;
+    std::ostringstream text;
+    text.precision(3);
+    text << name << ": " << 100.0 * rate << " % deadline misses (" << l.last_second_misses << " of "
+         << l.last_second_cycles << ") in the last second";
+    late.push_back(text.str());
+  }
+  return late;
 }
 
 bool FaultMonitor::near_stroke() const {

@@ -148,9 +148,10 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       health_(ctx.participant, ctx.instance_name),
       command_reader_(ctx.participant.create_reader(bus::topics::kModeCommand)),
       health_reader_(ctx.participant.create_reader(bus::topics::kHealthStatus)),
-      estimate_reader_(ctx.participant.create_reader(bus::topics::kStateEstimate)),
-      wrench_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommand)),
-      currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrents)),
+      // FDIR reads the 100 Hz monitor streams: health never pays for 2 kHz.
+      estimate_reader_(ctx.participant.create_reader(bus::topics::kStateEstimateMonitor)),
+      wrench_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommandMonitor)),
+      currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrentsMonitor)),
       calibration_reader_(ctx.participant.create_reader(bus::topics::kCalibrationResult)) {
   if (!(options.startup_grace_s >= 0.0) || !(options.mode_state_period_s > 0.0)) {
     throw std::invalid_argument("HealthOptions: startup_grace_s must be >= 0 and mode_state_period_s > 0");
@@ -231,7 +232,14 @@ void HealthNode::housekeeping(std::uint64_t now_ns) {
   for (auto& e : manager_.take_events()) publish(std::move(e));
   publish_mode_state(now_ns);
 
-  health_.set_state(msg::ComponentState::kNominal, std::string("mode ") + msg::to_string(manager_.mode()));
+  // Names only: the rates change every second, the event 310 carries them.
+  std::string detail = std::string("mode ") + msg::to_string(manager_.mode());
+  for (std::size_t i = 0; i < fdir.late_loops.size(); ++i) {
+    const auto& late = fdir.late_loops[i];
+    detail += (i == 0 ? "; loops missing deadlines: " : ", ") + late.substr(0, late.find(':'));
+  }
+  health_.set_state(fdir.late_loops.empty() ? msg::ComponentState::kNominal : msg::ComponentState::kDegraded,
+                    detail.substr(0, msg::kDetailMax));
   health_.set_mode(manager_.mode());
   health_.set_coil_health(fdir.coil_health_mask);
   health_.tick(now_ns);

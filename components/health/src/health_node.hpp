@@ -118,7 +118,7 @@ class HealthNode : public runtime::Node {
 
  private:
   void take_health(std::uint64_t now_ns);
-  void take_loop_streams(std::uint64_t now_ns);
+  void take_loop_streams(std::uint64_t now_ns);  // the 100 Hz monitor topics
   void take_commands(std::uint64_t now_ns);
   void publish(const std::vector<msg::CommandAck>& acks);
   void publish(msg::Event event);

@@ -253,3 +253,97 @@ TEST(FaultMonitor, BadConfigurationThrowsNamingTheField) {
       },
       std::invalid_argument);
 }
+
+// ---- the 100 Hz monitor streams and the deadline-miss rate
+
+namespace {
+
+// Every monitor stream heard at `t`, as health's 100 Hz poll stamps it.
+void hear_monitors(FaultMonitor& f, std::uint64_t t, bool control_too = true) {
+  f.on_state_estimate(estimate_at(core::Vec6::Zero()), t);
+  if (control_too) f.on_wrench_command(msg::WrenchCommand{}, t);
+  f.on_coil_currents(msg::CoilCurrents{}, t);
+}
+
+msg::HealthStatus loop_report(const std::string& name, std::uint32_t cycles, std::uint32_t misses,
+                              std::uint64_t stamp_ns) {
+  auto s = status(name);
+  s.stamp_ns = stamp_ns;
+  s.loop.last_second_end_ns = stamp_ns - 300 * kMs;
+  s.loop.last_second_cycles = cycles;
+  s.loop.last_second_misses = misses;
+  return s;
+}
+
+}  // namespace
+
+TEST(FaultMonitor, ASilentHundredHertzMonitorStreamIsLostWithinTheBound) {
+  FaultMonitor f(kPlatform);
+  report_all(f, 0);
+  std::uint64_t t = kS;
+  f.assess(Mode::kIsolate, t);
+  for (; t < 2 * kS; t += 10 * kMs) {  // a second of 100 Hz samples: never silent
+    hear_monitors(f, t);
+    ASSERT_TRUE(f.assess(Mode::kIsolate, t).lost.empty()) << t;
+  }
+  const std::uint64_t last_wrench = t - 10 * kMs;
+  for (; t <= last_wrench + 50 * kMs; t += 10 * kMs) {  // control falls silent
+    hear_monitors(f, t, false);
+    ASSERT_TRUE(f.assess(Mode::kIsolate, t).lost.empty()) << "within 50 ms of the last sample: " << t - last_wrench;
+  }
+  hear_monitors(f, t, false);
+  const auto a = f.assess(Mode::kIsolate, t);  // the first poll after the bound
+  ASSERT_EQ(a.lost.size(), 1u);
+  EXPECT_EQ(a.lost[0].rfind("control: wrench_command silent for 60 ms", 0), 0u) << a.lost[0];
+  EXPECT_TRUE(a.emergency_lock_reason.has_value());
+  EXPECT_EQ(count_code(a, 300), 1);
+}
+
+TEST(FaultMonitor, AMissRateOverTheThresholdWarnsOnceAndClearsWhenTheLoopRecovers) {
+  FaultMonitor f(kPlatform);
+  report_all(f, 0);
+  f.on_health(loop_report("control", 2000, 21, kS), kS);  // 1.05 % > 1 %
+  auto a = f.assess(Mode::kLocked, kS);
+  ASSERT_EQ(a.late_loops.size(), 1u);
+  EXPECT_EQ(a.late_loops[0], "control: 1.05 % deadline misses (21 of 2000) in the last second");
+  EXPECT_EQ(count_code(a, 310), 1);
+  EXPECT_FALSE(a.emergency_lock_reason) << "late is degraded, not lost";
+  EXPECT_TRUE(a.lost.empty());
+
+  f.on_health(loop_report("control", 2000, 400, 2 * kS), 2 * kS);  // still late: no second event
+  a = f.assess(Mode::kLocked, 2 * kS);
+  EXPECT_EQ(a.late_loops.size(), 1u);
+  EXPECT_EQ(count_code(a, 310), 0);
+
+  f.on_health(loop_report("control", 2000, 20, 3 * kS), 3 * kS);  // exactly 1 %: not over
+  a = f.assess(Mode::kLocked, 3 * kS);
+  EXPECT_TRUE(a.late_loops.empty());
+
+  f.on_health(loop_report("control", 2000, 100, 4 * kS), 4 * kS);  // late again: a new event
+  EXPECT_EQ(count_code(f.assess(Mode::kLocked, 4 * kS), 310), 1);
+}
+
+TEST(FaultMonitor, AMissRateAtOrUnderTheThresholdOrOnStaleOrThinStatisticsIsNoFinding) {
+  FaultMonitor f(kPlatform);
+  report_all(f, 0);
+  f.on_health(loop_report("sensing", 2000, 20, kS), kS);  // 1 %: at the threshold
+  f.on_health(loop_report("control", 50, 50, kS), kS);    // every cycle late, but only 50 of them
+  auto stale = loop_report("allocation", 2000, 2000, 10 * kS);
+  stale.loop.last_second_end_ns = 7 * kS;                 // a loop that stopped 3 s ago
+  f.on_health(stale, kS);
+  f.on_health(loop_report("plant", 2000, 2000, kS), kS);  // not a loop component judged
+  const auto a = f.assess(Mode::kIsolate, kS);
+  EXPECT_TRUE(a.late_loops.empty()) << (a.late_loops.empty() ? "" : a.late_loops.front());
+  EXPECT_EQ(count_code(a, 310), 0);
+}
+
+TEST(FaultMonitor, BadMissRateConfigurationThrowsNamingTheField) {
+  FaultMonitorConfig c;
+  c.miss_rate_threshold = 1.0;
+  try {
+    FaultMonitor f(kPlatform, c);
+    FAIL() << "accepted a threshold of 100 %";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("miss_rate_threshold"), std::string::npos) << e.what();
+  }
+}

@@ -23,7 +23,19 @@ struct FaultMonitorConfig {
   // (the plant in simulation, the coil drivers on hardware).
   std::vector<std::string> coil_reporters{"plant", "coil_drivers"};
   std::uint64_t heartbeat_timeout_ns = 3'000'000'000ULL;  // 3 periods of the 1 Hz report
-  std::uint64_t loop_silence_ns = 50'000'000ULL;          // 100 periods of the 2 kHz loop
+  // Silence of a 100 Hz monitor stream (mvip/monitor/*): 5 of its periods, so
+  // 4 lost best-effort samples in a row pass, and as fast as the 2 kHz rule was.
+  std::uint64_t loop_silence_ns = 50'000'000ULL;
+  // Loop components whose HealthStatus.loop is judged for deadline misses.
+  std::vector<std::string> loop_components{"sensing", "control", "allocation"};
+  // A loop is late when more than this fraction of its last complete second's
+  // cycles missed their deadline (1 % = 20 of 2000 at 2 kHz) ...
+  double miss_rate_threshold = 0.01;
+  // ... judged only on seconds with at least this many cycles (a loop that
+  // barely ran says little) and no older than loop_stats_max_age_ns at the
+  // component's report (a stopped loop's last second is not news).
+  std::uint32_t miss_rate_min_cycles = 100;
+  std::uint64_t loop_stats_max_age_ns = 2'500'000'000ULL;
   double stroke_fraction = 0.8;                           // of LimitsConfig stroke / rotation limit
   double residual_force_n = 0.5;                          // allocator residual that counts as "not achieved"
   double residual_torque_nm = 0.05;
@@ -36,10 +48,13 @@ struct FdirAssessment {
   std::vector<std::string> lost;         // "control: no heartbeat for 3.2 s"
   bool near_stroke_limit = false;
   std::optional<std::string> emergency_lock_reason;  // set while any lock-worthy condition holds
-  // Empty while every 2 kHz stream was heard within loop_silence_ns, in any
+  // Empty while every monitor stream was heard within loop_silence_ns, in any
   // mode; else which is silent. LEVITATE needs a running loop to lift off.
   std::string loop_idle_reason;
-  std::vector<msg::Event> events;        // rising edges: 200 coil, 300 lost, 500 near stroke
+  // Loops over miss_rate_threshold: "control: 3.1 % deadline misses (62 of
+  // 2000) in the last second". Health reports DEGRADED while any is.
+  std::vector<std::string> late_loops;
+  std::vector<msg::Event> events;        // rising edges: 200 coil, 300 lost, 310 late loop, 500 near stroke
 };
 
 class FaultMonitor {
@@ -51,6 +66,7 @@ class FaultMonitor {
   void on_health(const msg::HealthStatus& status, std::uint64_t received_ns);
   // A HealthStatus instance lost its writer (liveliness lease expired); cleared by its next report.
   void on_liveliness_lost(const std::string& component, std::uint64_t now_ns);
+  // The 100 Hz monitor streams (bus::topics::k*Monitor), not the 2 kHz loop topics.
   void on_state_estimate(const msg::StateEstimate& estimate, std::uint64_t received_ns);
   void on_wrench_command(const msg::WrenchCommand& wrench, std::uint64_t received_ns);
   void on_coil_currents(const msg::CoilCurrents& currents, std::uint64_t received_ns);
@@ -77,6 +93,7 @@ class FaultMonitor {
   void track_saturation(const msg::CoilCurrents& currents, std::uint64_t received_ns);
   std::vector<std::string> find_lost(msg::Mode mode, std::uint64_t now_ns);
   std::string idle_streams(std::uint64_t now_ns) const;
+  std::vector<std::string> find_late_loops() const;
   bool near_stroke() const;
   void emit(FdirAssessment& out, msg::Severity severity, std::uint32_t code, const std::string& text,
             std::uint64_t now_ns);
@@ -97,6 +114,7 @@ class FaultMonitor {
   // Previous assessment, for edge-triggered events.
   std::uint8_t prev_mask_ = 0xFF;
   std::set<std::string> prev_lost_;
+  std::set<std::string> prev_late_;
   bool prev_near_stroke_ = false;
   std::uint64_t event_seq_ = 0;
 };

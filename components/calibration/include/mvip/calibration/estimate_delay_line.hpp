@@ -22,6 +22,7 @@ class EstimateDelayLine {
   // `delay_frames` behind the newest. No allocation once warm.
   void push(const msg::StateEstimate& estimate, std::vector<msg::StateEstimate>& out);
   std::size_t held() const { return held_.size(); }
+  void clear() { held_.clear(); }  // forget every held estimate (capacity kept)
 
  private:
   std::size_t delay_;

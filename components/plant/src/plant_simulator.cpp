@@ -46,7 +46,8 @@ PlantSimulator::PlantSimulator(const core::PlatformConfig& platform, const Plant
       model_(with_gravity(platform, config.gravity)),
       sensors_(with_gravity(platform, config.gravity), config.seed),
       schedule_(sorted(config.faults)),
-      source_id_(config.source_id) {
+      source_id_(config.source_id),
+      dwell_frames_(static_cast<std::uint64_t>(std::llround(std::max(0.0, config.capture.dwell_s) / period_s_))) {
   model_.set_excitation(core::make_excitation(config.excitation));
   for (const auto& f : schedule_) {
     if (f.index < 0 || f.index >= (f.target == ScheduledFault::Target::kCoil ? core::kCoils : core::kSensorChannels))
@@ -66,7 +67,7 @@ msg::SensorFrame PlantSimulator::next_frame() {
   model_.advance(period_s_);
   ++frames_;
   check_watchdog();
-  if (capturing_ && !locked_) capture_if_centred(model_.state().relative);
+  if (capturing_ && !locked_) capture_if_held(model_.state());
   const core::PlantState truth = model_.state();
   collect_contacts();
   const core::SensorSample sample = sensors_.sample(truth);
@@ -86,14 +87,19 @@ void PlantSimulator::apply(const msg::CoilCurrents& currents) {
   if (!watchdog_tripped_) model_.set_currents(currents.current);
 }
 
-void PlantSimulator::capture_if_centred(const core::Pose& relative) {
-  const core::Vec6 p = relative.as_vector();
-  if (p.head<3>().cwiseAbs().maxCoeff() > capture_.position_m) return;
-  if (p.tail<3>().cwiseAbs().maxCoeff() > capture_.angle_rad) return;
-  engage_lock();
+void PlantSimulator::capture_if_held(const core::PlantState& truth) {
+  const core::Vec6 p = truth.relative.as_vector();
+  const core::Vec6& v = truth.relative_rates;
+  const bool inside = p.head<3>().cwiseAbs().maxCoeff() <= capture_.position_m &&
+                      p.tail<3>().cwiseAbs().maxCoeff() <= capture_.angle_rad &&
+                      v.head<3>().cwiseAbs().maxCoeff() <= capture_.velocity_mps &&
+                      v.tail<3>().cwiseAbs().maxCoeff() <= capture_.rate_radps;
+  inside_frames_ = inside ? inside_frames_ + 1 : 0;
+  if (inside_frames_ > dwell_frames_) engage_lock();
 }
 
 void PlantSimulator::set_mode(msg::Mode mode) {
+  if (mode != msg::Mode::kLocking) inside_frames_ = 0;  // each LOCKING dwells afresh
   capturing_ = mode == msg::Mode::kLocking;
   if (capturing_) return;
   const bool lock_mode = mode == msg::Mode::kLocked || mode == msg::Mode::kEmergencyLocked;

@@ -1,8 +1,12 @@
 // The mechanical lock follows the mode: engaged at start and in LOCKED /
-// EMERGENCY_LOCKED, engaged in LOCKING once the floater is centred, released
+// EMERGENCY_LOCKED, engaged in LOCKING once the floater has been held inside
+// the capture window (pose and velocity) for its dwell, released
 // by any floating mode; a released floater obeys
 // the physics (cable in orbit, gravity on the ground).
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "plant_fixture.hpp"
 
@@ -97,8 +101,45 @@ TEST(PlantLock, LockingClosesTheClampsOnlyInsideTheCaptureEnvelope) {
   run_answered(centred, 10);  // floats at the centre
   ASSERT_FALSE(centred.status().locked);
   centred.set_mode(msg::Mode::kLocking);
-  run_answered(centred, 1);
+  run_answered(centred, frames_for(centred, 0.19));  // inside, but not yet for the 0.2 s dwell
+  EXPECT_FALSE(centred.status().locked);
+  run_answered(centred, frames_for(centred, 0.02));
   EXPECT_TRUE(centred.status().locked);
+}
+
+// The cause of LOCK completing 20 ms after EXECUTING against a shaken
+// stator: the floater, inertially still, crosses the pose window twice per
+// period at the stator's 52 mm/s. The velocity window keeps the clamps open.
+TEST(PlantLock, LockingNeverClampsAFloaterMovingRelativeToTheStator) {
+  PlantSimulatorConfig c;
+  c.gravity = false;
+  c.excitation = "sine:x:0.98:3";
+  PlantSimulator sim(core::PlatformConfig{}, c);
+  sim.set_mode(msg::Mode::kLevitate);
+  run_answered(sim, frames_for(sim, 0.5));
+  sim.set_mode(msg::Mode::kLocking);
+  double crossed = 1.0;
+  for (int i = 0; i < frames_for(sim, 2.0); ++i) {
+    run_answered(sim, 1);
+    crossed = std::min(crossed, std::abs(sim.status().relative.position.x()));
+  }
+  EXPECT_LT(crossed, 0.2e-3) << "the floater never crossed the pose window: the test proves nothing";
+  EXPECT_FALSE(sim.status().locked);
+}
+
+TEST(PlantLock, LeavingLockingRestartsTheDwell) {
+  PlantSimulatorConfig orbit;
+  orbit.gravity = false;
+  PlantSimulator sim(core::PlatformConfig{}, orbit);
+  sim.set_mode(msg::Mode::kLevitate);
+  run_answered(sim, 10);
+  sim.set_mode(msg::Mode::kLocking);
+  run_answered(sim, frames_for(sim, 0.15));
+  sim.set_mode(msg::Mode::kLevitate);  // out of LOCKING for one frame
+  run_answered(sim, 1);
+  sim.set_mode(msg::Mode::kLocking);
+  run_answered(sim, frames_for(sim, 0.15));
+  EXPECT_FALSE(sim.status().locked);
 }
 
 TEST(PlantLock, LockingNeverOpensClosedClamps) {

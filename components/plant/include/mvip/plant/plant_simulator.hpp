@@ -27,12 +27,19 @@ inline constexpr std::uint32_t kEventWatchdog = 400;       // critical, text sta
 inline constexpr std::uint32_t kEventContact = 510;        // error, end-stop contact
 inline constexpr std::uint32_t kEventFaultInjected = 600;  // warning, a scheduled fault became active
 
-// LOCKING: the clamps close only once the floater is inside their capture
-// envelope around the centre (closing them elsewhere would strike it); the
-// mode manager sees them closed and orders LOCKED, and the coils go off.
+// LOCKING: the clamps close only once the floater has been inside their
+// capture window around the centre, in pose and in velocity relative to the
+// stator, continuously for dwell_s: closing them off centre or on a floater
+// still moving relative to the stator would strike it. The mode manager sees
+// them closed and orders LOCKED, and the coils go off (docs/operations.md,
+// "LOCK sequence"). The window is about 40x the closed-loop noise at the
+// centre (< 5 um, < 0.02 mm/s), so a held floater meets it at once.
 struct ClampCapture {
-  double position_m = 0.2e-3;  // every translation, relative to the stator
-  double angle_rad = 2e-3;     // every rotation
+  double position_m = 0.2e-3;    // every translation, relative to the stator
+  double angle_rad = 2e-3;       // every rotation
+  double velocity_mps = 1e-3;    // every translational rate
+  double rate_radps = 10e-3;     // every Euler-angle rate
+  double dwell_s = 0.2;          // continuously inside before the clamps close
 };
 
 struct PlantSimulatorConfig {
@@ -87,7 +94,7 @@ class PlantSimulator {
 
  private:
   void engage_lock();
-  void capture_if_centred(const core::Pose& relative);
+  void capture_if_held(const core::PlantState& truth);
   void apply_due_faults();
   void check_watchdog();
   void collect_contacts();
@@ -104,7 +111,9 @@ class PlantSimulator {
   std::uint64_t frames_ = 0;
   std::uint64_t last_command_frame_ = 0;
   bool locked_ = false;  // mirrors the model's lock (cheaper than state())
-  bool capturing_ = false;  // LOCKING: close the clamps once centred
+  bool capturing_ = false;  // LOCKING: close the clamps once held in the window
+  std::uint64_t dwell_frames_;
+  std::uint64_t inside_frames_ = 0;  // consecutive frames inside the capture window
   bool watchdog_tripped_ = false;
   bool contact_since_release_ = false;
   bool sensor_fault_active_ = false;

@@ -7,16 +7,21 @@
 
 namespace mvip::health {
 
-// "Settled at the centre": every component of pose and velocity inside its
-// bound, continuously for hold_s. The bounds are ~100x the closed-loop
-// static noise (< 1 um, paper section 5) so that noise never unsettles a
-// settled floater, yet tight against the +/-5 mm stroke.
+// "Settled at the centre", with hysteresis: a hold starts when every
+// component of pose and velocity is inside its bound (the entry band) and
+// lasts while every component stays inside exit_factor times its bound (the
+// exit band); only leaving the exit band for longer than exit_persist_s ends
+// it, so one noisy sample never restarts the hold. Settled once the hold has
+// lasted hold_s. The bounds are ~100x the closed-loop static noise (< 1 um,
+// paper section 5), yet tight against the +/-5 mm stroke.
 struct SettledThresholds {
   double position_m = 50e-6;
   double angle_rad = 0.5e-3;
   double velocity_mps = 0.2e-3;
   double rate_radps = 2e-3;
-  double hold_s = 0.5;  // longer than the slowest closed-loop transient's ringing
+  double hold_s = 0.5;           // longer than the slowest closed-loop transient's ringing
+  double exit_factor = 2.0;      // exit band / entry band
+  double exit_persist_s = 0.05;  // outside the exit band this long ends the hold (5 health steps)
 };
 
 // Default goal timeouts (ModeCommand.timeout_s == 0). A command may ask for

@@ -1,5 +1,6 @@
 // Tracks whether the floater has been settled at the centre for the hold
-// time. Time comes in as arguments, so the tracker is deterministic.
+// time, with the hysteresis of SettledThresholds (entry band, exit band,
+// exit persistence). Time comes in as arguments, so the tracker is deterministic.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +11,9 @@
 
 namespace mvip::health {
 
-// True when pose and velocity of `obs` are inside the bounds right now.
-bool inside_settled_bounds(const PlatformObservation& obs, const SettledThresholds& t);
+// True when pose and velocity of `obs` are inside `scale` times the bounds
+// right now (1: the entry band, exit_factor: the exit band).
+bool inside_settled_bounds(const PlatformObservation& obs, const SettledThresholds& t, double scale = 1.0);
 
 class SettleTracker {
  public:
@@ -21,11 +23,12 @@ class SettleTracker {
   bool observe(const PlatformObservation& obs, std::uint64_t now_ns);
   // Inside the bounds continuously for at least hold_s up to the last observation.
   bool settled() const { return settled_; }
-  void reset() { since_ns_.reset(); settled_ = false; }
+  void reset() { since_ns_.reset(); outside_since_ns_.reset(); settled_ = false; }
 
  private:
   SettledThresholds thresholds_;
-  std::optional<std::uint64_t> since_ns_;  // first instant of the current inside-bounds run
+  std::optional<std::uint64_t> since_ns_;          // start of the current hold (entered the entry band)
+  std::optional<std::uint64_t> outside_since_ns_;  // first instant of the current excursion past the exit band
   bool settled_ = false;
 };
 

@@ -34,6 +34,10 @@ TEST(InteropFixtures, ValuesCaseUsesEveryEnumerator) {
             msg::enum_count<msg::ComponentState>());
   EXPECT_EQ(enumerators_seen<msg::CommandAck>([](auto& s) { return s.stage; }).size(), msg::enum_count<msg::AckStage>());
   EXPECT_EQ(enumerators_seen<msg::Event>([](auto& s) { return s.severity; }).size(), msg::enum_count<msg::Severity>());
+  EXPECT_EQ(enumerators_seen<msg::ModeCommand>([](auto& s) { return s.kind; }).size(),
+            msg::enum_count<msg::CommandKind>());
+  EXPECT_EQ(enumerators_seen<msg::CommandAck>([](auto& s) { return s.kind; }).size(),
+            msg::enum_count<msg::CommandKind>());
 }
 
 TEST(InteropFixtures, ValuesCaseCarriesEdgeDoublesInEveryDoubleField) {

@@ -46,4 +46,12 @@ const char* to_string(Severity s) {
   return "UNKNOWN";
 }
 
+const char* to_string(CommandKind k) {
+  switch (k) {
+    case CommandKind::kModeChange: return "MODE_CHANGE";
+    case CommandKind::kAckFault: return "ACK_FAULT";
+  }
+  return "UNKNOWN";
+}
+
 }  // namespace mvip::msg

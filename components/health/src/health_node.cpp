@@ -234,6 +234,7 @@ void HealthNode::housekeeping(std::uint64_t now_ns) {
   health_.set_state(msg::ComponentState::kNominal, std::string("mode ") + msg::to_string(manager_.mode()));
   health_.set_mode(manager_.mode());
   health_.set_coil_health(fdir.coil_health_mask);
+  health_.set_faults(fdir.loop_idle_reason.empty() ? 0u : kFaultLoopNotHeard);
   health_.tick(now_ns);
 }
 
@@ -247,6 +248,7 @@ void HealthNode::publish(const std::vector<msg::CommandAck>& acks) {
 // One Event stream per process: the logic classes number their events
 // independently, so health renumbers them all and names itself the source.
 void HealthNode::publish(msg::Event event) {
+  if (event.severity == msg::Severity::kCritical) spdlog::error("{}: event {}: {}", name_, event.code, event.text);
   event.seq = ++event_seq_;
   event.source = name_.substr(0, msg::kEventSourceMax);
   event_writer_->write(event);

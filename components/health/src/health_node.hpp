@@ -25,6 +25,11 @@ namespace mvip::health {
 // not as an ack, so the keyed ack of the first command keeps its stage).
 inline constexpr std::uint32_t kDuplicateCommandEvent = 700;  // docs/icd.md event codes
 
+// Health's HealthStatus.fault_bits: set while health does not hear all three
+// 2 kHz loop streams (it refuses LEVITATE then). A ground tool waits for it
+// to clear instead of retrying LEVITATE.
+inline constexpr std::uint32_t kFaultLoopNotHeard = 1u << 0;
+
 // What a coil reporter (the plant, the coil drivers) says about the clamps
 // and the coil drivers in HealthStatus.detail, as whitespace-, comma- or
 // semicolon-separated tokens: "clamps=engaged|open", "coils=off|on", and the

@@ -23,6 +23,8 @@ const ModeManagerConfig& validated(const ModeManagerConfig& c) {
   require_positive(c.settled.velocity_mps, "settled.velocity_mps");
   require_positive(c.settled.rate_radps, "settled.rate_radps");
   if (!(c.settled.hold_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.hold_s must be >= 0");
+  if (!(c.settled.exit_factor >= 1.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_factor must be >= 1");
+  if (!(c.settled.exit_persist_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_persist_s must be >= 0");
   const auto& t = c.timeouts;
   for (auto [v, name] : {std::pair{t.levitate_s, "timeouts.levitate_s"}, {t.isolate_s, "timeouts.isolate_s"},
                          {t.calibrate_s, "timeouts.calibrate_s"}, {t.lock_s, "timeouts.lock_s"}}) {
@@ -65,7 +67,7 @@ void ModeManager::check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>&
     case Mode::kLocked:
       if (o.clamped && o.coils_off) acks.push_back(finish(AckStage::kCompleted, now_ns));
       break;
-    case Mode::kLevitate:
+    case Mode::kLevitate:  // LEVITATE, or a converged CALIBRATE handing back (below)
       if (o.lifted_off && settle_.settled()) acks.push_back(finish(AckStage::kCompleted, now_ns));
       break;
     case Mode::kIsolate:
@@ -73,8 +75,11 @@ void ModeManager::check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>&
       break;
     case Mode::kCalibrate:
       if (o.calibration == CalibrationProgress::kConverged) {
+        // The sweep leaves the floater off centre: the command completes once
+        // LEVITATE has brought it back and it is settled, so that the ISOLATE
+        // an operator sends next is accepted first time.
+        settle_.reset();
         set_mode(Mode::kLevitate, now_ns);
-        acks.push_back(finish(AckStage::kCompleted, now_ns));
       } else if (o.calibration == CalibrationProgress::kAborted) {
         set_mode(Mode::kLevitate, now_ns);
         acks.push_back(finish(AckStage::kFailed, now_ns, "calibration aborted: " + o.calibration_detail));
@@ -109,12 +114,18 @@ std::string ModeManager::goal_progress() const {
   s << "lifted off: " << yes_no(o.lifted_off) << ", settled: " << yes_no(settle_.settled())
     << ", compensation: " << yes_no(o.compensation_active) << ", clamped: " << yes_no(o.clamped)
     << ", coils off: " << yes_no(o.coils_off);
+  if (o.estimate_valid) {
+    s.precision(3);
+    s << ", max |pos| " << o.pose.head<3>().cwiseAbs().maxCoeff() * 1e3 << " mm, max |vel| "
+      << o.velocity.head<3>().cwiseAbs().maxCoeff() * 1e3 << " mm/s";
+  }
   return s.str();
 }
 
 std::vector<msg::CommandAck> ModeManager::order_emergency_lock(const std::string& reason, std::uint64_t now_ns) {
   std::vector<msg::CommandAck> acks;
   fault_cleared_ = false;
+  emergency_reason_ = reason;
   if (active_) acks.push_back(finish(AckStage::kFailed, now_ns, "emergency lock: " + reason));
   if (mode_ != Mode::kEmergencyLocked) enter_emergency(reason, now_ns);
   return acks;
@@ -145,6 +156,7 @@ void ModeManager::enter_locking(std::uint64_t now_ns) {
 
 void ModeManager::enter_emergency(const std::string& reason, std::uint64_t now_ns) {
   fault_cleared_ = false;
+  emergency_reason_ = reason;
   locking_deadline_ns_.reset();
   settle_.reset();
   set_mode(Mode::kEmergencyLocked, now_ns);

@@ -40,6 +40,12 @@ std::optional<std::string> ModeManager::refusal(const msg::ModeCommand& cmd) con
     why << "duplicate command id " << cmd.command_id;
     return why.str();
   }
+  const auto kind = static_cast<std::uint32_t>(cmd.kind);
+  if (kind >= msg::enum_count<msg::CommandKind>()) {
+    why << "unknown command kind value " << kind;
+    return why.str();
+  }
+  if (cmd.kind == msg::CommandKind::kAckFault) return ack_fault_refusal(cmd);
   if (!is_known_mode(raw)) {
     why << "unknown mode value " << raw;
     return why.str();
@@ -48,21 +54,49 @@ std::optional<std::string> ModeManager::refusal(const msg::ModeCommand& cmd) con
     why << msg::to_string(cmd.requested_mode) << " is entered by the mode manager, not commanded";
     return why.str();
   }
-  if (!(cmd.timeout_s >= 0.0) || cmd.timeout_s > config_.timeouts.max_timeout_s) {
-    why << "timeout_s " << cmd.timeout_s << " outside [0, " << config_.timeouts.max_timeout_s
-        << "] (0 = default)";
-    return why.str();
-  }
-  if (active_ && cmd.requested_mode != Mode::kLocked) {
-    why << "busy: command " << active_->cmd.command_id << " ("
-        << command_name(active_->cmd.requested_mode) << ") is executing; only LOCK preempts it";
-    return why.str();
+  if (auto bad = timeout_refusal(cmd)) return bad;
+  if (auto busy = busy_refusal(cmd)) return busy;
+  if (mode_ == Mode::kEmergencyLocked && cmd.requested_mode == Mode::kLevitate) {
+    return "emergency lock not acknowledged: send ack-fault once the fault has cleared (locked because: " +
+           emergency_reason_ + ")";
   }
   if (!table_allows(mode_, cmd.requested_mode)) {
     why << command_name(cmd.requested_mode) << " is not allowed from " << msg::to_string(mode_);
     return why.str();
   }
   return precondition_refusal(cmd.requested_mode);
+}
+
+std::optional<std::string> ModeManager::timeout_refusal(const msg::ModeCommand& cmd) const {
+  if (cmd.timeout_s >= 0.0 && cmd.timeout_s <= config_.timeouts.max_timeout_s) return std::nullopt;
+  std::ostringstream why;
+  why << "timeout_s " << cmd.timeout_s << " outside [0, " << config_.timeouts.max_timeout_s << "] (0 = default)";
+  return why.str();
+}
+
+std::optional<std::string> ModeManager::busy_refusal(const msg::ModeCommand& cmd) const {
+  if (!active_ || (cmd.kind == msg::CommandKind::kModeChange && cmd.requested_mode == Mode::kLocked)) {
+    return std::nullopt;
+  }
+  std::ostringstream why;
+  why << "busy: command " << active_->cmd.command_id << " (" << command_name(active_->cmd.requested_mode)
+      << ") is executing; only LOCK preempts it";
+  return why.str();
+}
+
+// ACK_FAULT: the operator takes note of an emergency lock whose cause has
+// gone. Only then may the platform leave it (to LOCKED, then LEVITATE as usual).
+std::optional<std::string> ModeManager::ack_fault_refusal(const msg::ModeCommand& cmd) const {
+  if (auto why = timeout_refusal(cmd)) return why;
+  if (auto why = busy_refusal(cmd)) return why;
+  if (mode_ != Mode::kEmergencyLocked) {
+    return std::string("no emergency lock to acknowledge (mode ") + msg::to_string(mode_) + ")";
+  }
+  if (!fault_cleared_ || last_obs_.fault_active) {
+    return "fault still active: " + (last_obs_.fault_reason.empty() ? std::string("awaiting a fault-free observation")
+                                                                   : last_obs_.fault_reason);
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> ModeManager::precondition_refusal(Mode requested) const {
@@ -85,7 +119,17 @@ std::optional<std::string> ModeManager::precondition_refusal(Mode requested) con
   return std::nullopt;
 }
 
+std::vector<msg::CommandAck> ModeManager::acknowledge_fault(const msg::ModeCommand& cmd, std::uint64_t now_ns) {
+  std::vector<msg::CommandAck> acks{ack(cmd, AckStage::kAccepted, now_ns), ack(cmd, AckStage::kExecuting, now_ns)};
+  emit(msg::Severity::kWarning, kFaultAcknowledgedEvent,
+       "emergency lock acknowledged by '" + cmd.issuer + "' (locked because: " + emergency_reason_ + ")", now_ns);
+  set_mode(Mode::kLocked, now_ns);
+  acks.push_back(ack(cmd, AckStage::kCompleted, now_ns));
+  return acks;
+}
+
 std::vector<msg::CommandAck> ModeManager::start(const msg::ModeCommand& cmd, std::uint64_t now_ns) {
+  if (cmd.kind == msg::CommandKind::kAckFault) return acknowledge_fault(cmd, now_ns);
   std::vector<msg::CommandAck> acks;
   if (active_) {
     acks.push_back(finish(AckStage::kFailed, now_ns,
@@ -141,6 +185,7 @@ msg::CommandAck ModeManager::ack(const msg::ModeCommand& cmd, AckStage stage, st
   a.stamp_ns = now_ns;
   a.issuer = truncated(cmd.issuer, msg::kIssuerMax);
   a.reason = truncated(reason, msg::kReasonMax);
+  a.kind = cmd.kind;
   return a;
 }
 

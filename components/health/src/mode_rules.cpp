@@ -27,8 +27,8 @@ bool is_floating(Mode mode) {
 bool table_allows(Mode current, Mode requested) {
   if (requested == Mode::kLocked) return is_known_mode(static_cast<std::uint32_t>(current));
   switch (current) {
-    case Mode::kLocked:
-    case Mode::kEmergencyLocked: return requested == Mode::kLevitate;
+    case Mode::kLocked: return requested == Mode::kLevitate;
+    case Mode::kEmergencyLocked: return false;  // leaves by ACK_FAULT (to LOCKED)
     case Mode::kLevitate: return requested == Mode::kIsolate || requested == Mode::kCalibrate;
     case Mode::kIsolate: return requested == Mode::kLevitate;
     case Mode::kCalibrate:  // leaves by itself when the run ends
@@ -44,6 +44,7 @@ std::string allowed_commands(Mode current) {
     if (!out.empty()) out += ", ";
     out += command_name(c);
   }
+  if (current == Mode::kEmergencyLocked) out += ", ACK_FAULT";
   return out;
 }
 

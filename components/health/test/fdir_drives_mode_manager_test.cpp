@@ -4,6 +4,7 @@
 // stroke, and recovery only after the fault clears.
 #include <gtest/gtest.h>
 
+#include "mode_test_support.hpp"
 #include "mvip/health/fault_monitor.hpp"
 #include "mvip/health/mode_manager.hpp"
 
@@ -125,7 +126,7 @@ TEST(FdirDrivesModeManager, NearStrokeDuringCalibrationClamps) {
   EXPECT_EQ(h.modes().mode(), Mode::kEmergencyLocked);
 }
 
-TEST(FdirDrivesModeManager, RecoveryFromEmergencyLockedOnlyAfterTheFaultClears) {
+TEST(FdirDrivesModeManager, RecoveryFromEmergencyLockedOnlyAfterTheFaultClearsAndTheOperatorAcknowledges) {
   HealthLoop h;
   std::uint64_t t = 0;
   levitate(h, t);
@@ -133,7 +134,10 @@ TEST(FdirDrivesModeManager, RecoveryFromEmergencyLockedOnlyAfterTheFaultClears) 
   ASSERT_EQ(h.modes().mode(), Mode::kEmergencyLocked);
   h.step(t += 100 * kMs, 0xEE);
   EXPECT_EQ(h.command(10, Mode::kLevitate, t).at(0).stage, AckStage::kRejected) << "coils still failed";
+  EXPECT_EQ(h.modes().handle(test::ack_fault(12), t).at(0).stage, AckStage::kRejected) << "coils still failed";
   h.step(t += 100 * kMs, 0xFF);  // the plant reports the coils back
+  EXPECT_EQ(h.command(13, Mode::kLevitate, t).at(0).stage, AckStage::kRejected) << "not acknowledged yet";
+  ASSERT_EQ(h.modes().handle(test::ack_fault(14), t).back().stage, AckStage::kCompleted);
   const auto acks = h.command(11, Mode::kLevitate, t);
   ASSERT_EQ(acks.size(), 2u);
   EXPECT_EQ(acks[1].stage, AckStage::kExecuting);

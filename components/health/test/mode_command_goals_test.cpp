@@ -1,6 +1,7 @@
 // Each command completes exactly when its goal is observed: LEVITATE lifted
 // off and settled for the hold time, ISOLATE compensating and settled,
-// CALIBRATE's run finished (back to LEVITATE), LOCK clamped with coils off.
+// CALIBRATE's run converged and the floater settled back at the centre in
+// LEVITATE (an aborted run fails at once), LOCK clamped with coils off.
 #include <gtest/gtest.h>
 
 #include "mode_test_support.hpp"
@@ -58,20 +59,41 @@ TEST(ModeCommandGoals, ClampedFloaterAtTheCentreIsNotSettled) {
   EXPECT_FALSE(feed(m, clamped, t, 2000 * kMs));
 }
 
-TEST(ModeCommandGoals, ExcursionOutsideTheBoundRestartsTheHold) {
+TEST(ModeCommandGoals, ExcursionBeyondTheExitBandRestartsTheHold) {
   ModeManager m;
   std::uint64_t t = 0;
   m.handle(command(1, Mode::kLevitate), t);
   feed(m, floating(), t, 400 * kMs);
-  feed(m, floating(60e-6), t, 100 * kMs);  // 60 um > 50 um bound
+  feed(m, floating(120e-6), t, 200 * kMs);  // 120 um > the 100 um exit band, for 0.1 s
   EXPECT_FALSE(feed(m, floating(40e-6), t, 500 * kMs)) << "40 um is inside; hold restarted";
   EXPECT_TRUE(feed(m, floating(40e-6), t, 100 * kMs));
+}
+
+TEST(ModeCommandGoals, OneNoisyObservationDoesNotRestartTheHold) {
+  ModeManager m;
+  std::uint64_t t = 0;
+  m.handle(command(1, Mode::kLevitate), t);
+  feed(m, floating(), t, 300 * kMs);
+  feed(m, floating(300e-6), t, 100 * kMs);  // one observation far outside
+  const auto done = feed(m, floating(), t, 200 * kMs);
+  ASSERT_TRUE(done) << "the hold began at 0 and lasted";
+  EXPECT_EQ(done->stage, AckStage::kCompleted);
+}
+
+TEST(ModeCommandGoals, IsolateRightAfterLevitateCompletedIsAcceptedDespiteANoisySample) {
+  std::uint64_t t = 0;
+  ModeManager m = levitating(t);
+  m.update(floating(300e-6), t);  // the noisy sample seen once in CI, right after COMPLETED
+  const auto acks = m.handle(command(2, Mode::kIsolate), t);
+  ASSERT_EQ(acks.size(), 2u) << acks.front().reason;
+  EXPECT_EQ(acks[1].stage, AckStage::kExecuting);
 }
 
 TEST(ModeCommandGoals, IsolateIsRefusedUntilSettled) {
   std::uint64_t t = 0;
   ModeManager m = levitating(t);
-  m.update(floating(1e-3), t);  // 1 mm off the centre
+  m.update(floating(1e-3), t);  // 1 mm off the centre, for longer than the 50 ms exit persistence
+  m.update(floating(1e-3), t += 100 * kMs);
   const auto acks = m.handle(command(2, Mode::kIsolate), t);
   ASSERT_EQ(acks.size(), 1u);
   EXPECT_EQ(acks[0].stage, AckStage::kRejected);
@@ -92,19 +114,27 @@ TEST(ModeCommandGoals, IsolateCompletesWhenCompensatingAndSettled) {
   EXPECT_EQ(m.mode(), Mode::kIsolate);
 }
 
-TEST(ModeCommandGoals, CalibrationConvergedReturnsToLevitateThenCompletes) {
+TEST(ModeCommandGoals, CalibrationConvergedReturnsToLevitateAndCompletesOnceSettledThere) {
   std::uint64_t t = 0;
   ModeManager m = levitating(t);
   m.handle(command(2, Mode::kCalibrate), t);
   auto o = floating();
   o.calibration = CalibrationProgress::kRunning;
   EXPECT_FALSE(feed(m, o, t, 1000 * kMs));
+  o = floating(0.4e-3);  // where the sweep left the floater
   o.calibration = CalibrationProgress::kConverged;
-  const auto acks = m.update(o, t);
-  ASSERT_EQ(acks.size(), 1u);
-  EXPECT_EQ(acks[0].stage, AckStage::kCompleted);
-  EXPECT_EQ(acks[0].current_mode, Mode::kLevitate);
+  EXPECT_TRUE(m.update(o, t).empty()) << "converged, but not back at the centre yet";
   EXPECT_EQ(m.mode(), Mode::kLevitate);
+  EXPECT_EQ(m.state().active_command_id, 2u);
+  EXPECT_FALSE(feed(m, floating(0.2e-3), t, 1000 * kMs));
+  EXPECT_FALSE(feed(m, floating(), t, 500 * kMs)) << "back, holding";
+  const auto done = feed(m, floating(), t, 100 * kMs);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->command_id, 2u);
+  EXPECT_EQ(done->stage, AckStage::kCompleted);
+  EXPECT_EQ(done->current_mode, Mode::kLevitate);
+  // The ISOLATE an operator sends next is accepted first time.
+  EXPECT_EQ(m.handle(command(3, Mode::kIsolate), t).back().stage, AckStage::kExecuting);
 }
 
 TEST(ModeCommandGoals, CalibrationAbortedReturnsToLevitateAndFailsWithTheReason) {

@@ -14,6 +14,13 @@ inline msg::ModeCommand command(std::uint64_t id, msg::Mode m, double timeout_s 
   return msg::ModeCommand{id, m, "ground", 0, timeout_s};
 }
 
+// The operator's acknowledgement of an emergency lock (mvip-ground ack-fault).
+inline msg::ModeCommand ack_fault(std::uint64_t id) {
+  msg::ModeCommand c{id, msg::Mode::kLocked, "ground", 0, 0.0};
+  c.kind = msg::CommandKind::kAckFault;
+  return c;
+}
+
 // Lifted off, coils driven, valid estimate, at x = x_m (else centred).
 inline PlatformObservation floating(double x_m = 0.0) {
   PlatformObservation o;

@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
         Cell{Mode::kLocking, Mode::kIsolate, kNo, Mode::kLocking},
         Cell{Mode::kLocking, Mode::kCalibrate, kNo, Mode::kLocking},
         Cell{Mode::kLocking, Mode::kLocked, kRun, Mode::kLocking},
-        Cell{Mode::kEmergencyLocked, Mode::kLevitate, kRun, Mode::kLevitate},
+        Cell{Mode::kEmergencyLocked, Mode::kLevitate, kNo, Mode::kEmergencyLocked},  // ack-fault first
         Cell{Mode::kEmergencyLocked, Mode::kIsolate, kNo, Mode::kEmergencyLocked},
         Cell{Mode::kEmergencyLocked, Mode::kCalibrate, kNo, Mode::kEmergencyLocked},
         Cell{Mode::kEmergencyLocked, Mode::kLocked, kDone, Mode::kEmergencyLocked}),
@@ -129,5 +129,36 @@ TEST(ModeTransitionTable, NonCommandModesAreRejectedInEveryModeAndChangeNothing)
       EXPECT_EQ(acks[0].stage, AckStage::kRejected) << msg::to_string(from);
       EXPECT_EQ(m.state(), before);
     }
+  }
+}
+
+// ACK_FAULT is accepted in EMERGENCY_LOCKED alone (emergency_lock_test.cpp);
+// anywhere else it is rejected, naming the mode, and changes nothing.
+TEST(ModeTransitionTable, AckFaultOutsideAnEmergencyLockIsRejectedInEveryMode) {
+  for (Mode from : {Mode::kLocked, Mode::kLevitate, Mode::kIsolate, Mode::kCalibrate, Mode::kLocking}) {
+    std::uint64_t t = 0;
+    ModeManager m = manager_in(from, t);
+    const msg::ModeState before = m.state();
+    const auto acks = m.handle(ack_fault(1), t);
+    ASSERT_EQ(acks.size(), 1u);
+    EXPECT_EQ(acks[0].stage, AckStage::kRejected) << msg::to_string(from);
+    EXPECT_EQ(acks[0].kind, msg::CommandKind::kAckFault);
+    EXPECT_EQ(m.state(), before);
+  }
+}
+
+TEST(ModeTransitionTable, UnknownCommandKindsAreRejectedInEveryModeAndChangeNothing) {
+  for (Mode from : {Mode::kLocked, Mode::kLevitate, Mode::kIsolate, Mode::kCalibrate, Mode::kLocking,
+                    Mode::kEmergencyLocked}) {
+    std::uint64_t t = 0;
+    ModeManager m = manager_in(from, t);
+    const msg::ModeState before = m.state();
+    auto cmd = command(1, Mode::kLocked);
+    cmd.kind = static_cast<msg::CommandKind>(2);
+    const auto acks = m.handle(cmd, t);
+    ASSERT_EQ(acks.size(), 1u);
+    EXPECT_EQ(acks[0].stage, AckStage::kRejected);
+    EXPECT_NE(acks[0].reason.find("unknown command kind value 2"), std::string::npos) << acks[0].reason;
+    EXPECT_EQ(m.state(), before);
   }
 }

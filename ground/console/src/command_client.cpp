@@ -42,8 +42,9 @@ void CommandClient::await_health() const {
       reader ? "writes mvip/command_ack" : "reads mvip/mode_command", seconds(match_timeout_)));
 }
 
-msg::ModeCommand CommandClient::make_command(msg::Mode mode, double goal_timeout_s) const {
+msg::ModeCommand CommandClient::make_command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s) const {
   msg::ModeCommand cmd;
+  cmd.kind = kind;
   cmd.command_id = make_command_id();
   cmd.requested_mode = mode;
   cmd.issuer = issuer_;
@@ -54,8 +55,14 @@ msg::ModeCommand CommandClient::make_command(msg::Mode mode, double goal_timeout
 
 CommandOutcome CommandClient::command_mode(msg::Mode mode, double goal_timeout_s, std::chrono::milliseconds wait,
                                            const std::function<void(const msg::CommandAck&)>& on_stage) {
+  return command(msg::CommandKind::kModeChange, mode, goal_timeout_s, wait, on_stage);
+}
+
+CommandOutcome CommandClient::command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s,
+                                      std::chrono::milliseconds wait,
+                                      const std::function<void(const msg::CommandAck&)>& on_stage) {
   await_health();
-  const auto cmd = make_command(mode, goal_timeout_s);
+  const auto cmd = make_command(kind, mode, goal_timeout_s);
   last_id_ = cmd.command_id;
   AckTracker tracker(cmd.command_id);
   const auto sent = Clock::now();

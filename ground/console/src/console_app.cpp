@@ -20,6 +20,7 @@ struct Options {
   runtime::CommonOptions common;
   std::string partition;  // join one DDS partition (parallel setups, tests)
   ModeArgs mode;
+  ModeArgs ack_fault;
   StatusArgs status;
   WatchArgs watch;
   HistoryArgs history;
@@ -38,6 +39,10 @@ void add_subcommands(CLI::App& app, Options& o) {
   mode->add_option("--timeout", o.mode.goal_timeout_s, "goal timeout, s (0: health's default for the mode)")
       ->check(CLI::Range(0.0, health::ModeTimeouts{}.max_timeout_s))->capture_default_str();
   mode->add_option("--wait", o.mode.wait_s, "follow the acks this long, s (0: goal timeout + 5 s)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  auto* ack = add_subcommand(app, o, "ack-fault",
+                             "acknowledge an emergency lock whose fault has cleared (EMERGENCY_LOCKED -> LOCKED)");
+  ack->add_option("--wait", o.ack_fault.wait_s, "follow the acks this long, s (0: health's LOCK default + 5 s)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   auto* status = add_subcommand(app, o, "status", "mode, components' health, coil mask and last commands");
   status->add_flag("--json", o.status.json, "print JSON instead of a screen");
@@ -76,6 +81,7 @@ int dispatch(const CLI::App& app, const Options& o, std::ostream& out, std::ostr
   if (!o.partition.empty()) config.partitions = {o.partition};
   auto participant = bus::create_participant(config);
   if (app.got_subcommand("mode")) return run_mode(*participant, o.mode, out, err);
+  if (app.got_subcommand("ack-fault")) return run_ack_fault(*participant, o.ack_fault, out, err);
   if (app.got_subcommand("status")) return run_status(*participant, o.status, out, err);
   if (app.got_subcommand("watch")) return run_watch(*participant, platform, o.watch, out, err);
   return run_history(*participant, o.history, out, err);
@@ -84,7 +90,7 @@ int dispatch(const CLI::App& app, const Options& o, std::ostream& out, std::ostr
 }  // namespace
 
 int run_console(int argc, char** argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{"mvip-ground: the MVIP operator console (mode commands, status, live telemetry, history)"};
+  CLI::App app{"mvip-ground: the MVIP operator console (mode commands, fault acknowledgement, status, live telemetry, history)"};
   app.require_subcommand(1);
   Options o;
   add_subcommands(app, o);

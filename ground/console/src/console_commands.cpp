@@ -25,19 +25,21 @@ std::string describe_timeout(double goal_timeout_s) {
 
 }  // namespace
 
-int run_mode(bus::Participant& participant, const ModeArgs& args, std::ostream& out, std::ostream& err) {
-  const msg::Mode mode = parse_mode_name(args.mode_name);  // bad names are usage errors, before any DDS
-  const auto wait = args.wait_s > 0.0 ? ms(args.wait_s) : default_ack_wait(mode, args.goal_timeout_s);
+namespace {
+
+// One command of either kind, its stages printed as they arrive.
+int run_command(bus::Participant& participant, msg::CommandKind kind, msg::Mode mode, const std::string& label,
+                const ModeArgs& args, std::chrono::milliseconds wait, std::ostream& out, std::ostream& err) {
   CommandClient client(participant, args.issuer);
   Clock::time_point sent = Clock::now();
   client.on_sent([&](const msg::ModeCommand& cmd) {
     sent = Clock::now();
     out << fmt::format("command {} {} sent by {} (goal timeout {}, following acks for {:.1f} s)\n", cmd.command_id,
-                       command_name(mode), cmd.issuer, describe_timeout(cmd.timeout_s),
+                       label, cmd.issuer, describe_timeout(cmd.timeout_s),
                        std::chrono::duration<double>(wait).count())
         << std::flush;
   });
-  const auto outcome = client.command_mode(mode, args.goal_timeout_s, wait, [&](const msg::CommandAck& ack) {
+  const auto outcome = client.command(kind, mode, args.goal_timeout_s, wait, [&](const msg::CommandAck& ack) {
     out << format_stage_line(ack, std::chrono::duration<double>(Clock::now() - sent).count()) << "\n" << std::flush;
   });
   if (outcome.timed_out) {
@@ -45,11 +47,26 @@ int run_mode(bus::Participant& participant, const ModeArgs& args, std::ostream& 
     return kExitNoAnswer;
   }
   if (outcome.final_stage != msg::AckStage::kCompleted) {
-    err << fmt::format("mvip-ground: {} {}: {}\n", command_name(mode), msg::to_string(outcome.final_stage),
-                       outcome.reason);
+    err << fmt::format("mvip-ground: {} {}: {}\n", label, msg::to_string(outcome.final_stage), outcome.reason);
     return kExitCommandFailed;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int run_mode(bus::Participant& participant, const ModeArgs& args, std::ostream& out, std::ostream& err) {
+  const msg::Mode mode = parse_mode_name(args.mode_name);  // bad names are usage errors, before any DDS
+  const auto wait = args.wait_s > 0.0 ? ms(args.wait_s) : default_ack_wait(mode, args.goal_timeout_s);
+  return run_command(participant, msg::CommandKind::kModeChange, mode, command_name(mode), args, wait, out, err);
+}
+
+int run_ack_fault(bus::Participant& participant, const ModeArgs& args, std::ostream& out, std::ostream& err) {
+  // Health answers an acknowledgement at once; the margin is for the acks' travel.
+  const auto wait = args.wait_s > 0.0 ? ms(args.wait_s) : default_ack_wait(msg::Mode::kLocked, 0.0);
+  ModeArgs ack = args;
+  ack.goal_timeout_s = 0.0;
+  return run_command(participant, msg::CommandKind::kAckFault, msg::Mode::kLocked, "ACK_FAULT", ack, wait, out, err);
 }
 
 int run_status(bus::Participant& participant, const StatusArgs& args, std::ostream& out, std::ostream& /*err*/) {

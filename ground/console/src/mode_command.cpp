@@ -61,6 +61,10 @@ std::string command_name(msg::Mode mode) {
   return msg::to_string(mode);
 }
 
+std::string command_name(const msg::CommandAck& ack) {
+  return ack.kind == msg::CommandKind::kAckFault ? "ACK_FAULT" : command_name(ack.requested_mode);
+}
+
 std::string valid_mode_names() {
   std::string names;
   for (const auto& [text, mode] : kModeNames) names += (names.empty() ? "" : ", ") + std::string(text);

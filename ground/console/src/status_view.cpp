@@ -36,7 +36,7 @@ nlohmann::json loop_json(const msg::LoopStatistics& l) {
 
 nlohmann::json ack_json(const msg::CommandAck& a) {
   return {{"command_id", a.command_id}, {"stage", msg::to_string(a.stage)},
-          {"requested_mode", msg::to_string(a.requested_mode)}, {"current_mode", msg::to_string(a.current_mode)},
+          {"kind", msg::to_string(a.kind)}, {"requested_mode", msg::to_string(a.requested_mode)}, {"current_mode", msg::to_string(a.current_mode)},
           {"stamp_ns", a.stamp_ns}, {"issuer", a.issuer}, {"reason", a.reason}};
 }
 
@@ -66,7 +66,7 @@ std::string format_history(std::vector<msg::CommandAck> acks) {
                                 "requested", "stage", "mode after", "reason");
   for (const auto& a : acks) {
     out += fmt::format("{:>14.3f}  {:>20}  {:<12} {:<9} {:<9} {:<16} {}\n", static_cast<double>(a.stamp_ns) * 1e-9,
-                       a.command_id, a.issuer, command_name(a.requested_mode), msg::to_string(a.stage),
+                       a.command_id, a.issuer, command_name(a), msg::to_string(a.stage),
                        msg::to_string(a.current_mode), a.reason);
   }
   return out;

@@ -99,7 +99,7 @@ TEST_F(ConsoleCli, BadArgumentsExit2NamingWhatIsValid) {
   EXPECT_EQ(bad_timeout.code, 2) << bad_timeout.output;
   const auto unknown_command = run_console("hover", partition_);
   EXPECT_EQ(unknown_command.code, 2) << unknown_command.output;
-  EXPECT_NE(unknown_command.output.find("mode, status, watch, history"), std::string::npos) << unknown_command.output;
+  EXPECT_NE(unknown_command.output.find("mode, ack-fault, status, watch, history"), std::string::npos) << unknown_command.output;
   EXPECT_EQ(health_.commands_answered(), 0);  // nothing reached the bus
 }
 

@@ -27,6 +27,7 @@ enum class Mode : std::uint32_t { kLocked, kLevitate, kIsolate, kCalibrate, kLoc
 enum class ComponentState : std::uint32_t { kStarting, kNominal, kDegraded, kFault, kStopping };
 enum class AckStage : std::uint32_t { kAccepted, kRejected, kExecuting, kCompleted, kFailed };
 enum class Severity : std::uint32_t { kInfo, kWarning, kError, kCritical };
+enum class CommandKind : std::uint32_t { kModeChange, kAckFault };
 
 // X(domain enumerator, IDL enumerator without module prefix)
 #define MVIP_MODE_VALUES(X)                                                         \
@@ -44,6 +45,8 @@ enum class Severity : std::uint32_t { kInfo, kWarning, kError, kCritical };
 #define MVIP_SEVERITY_VALUES(X)                                                        \
   X(Severity::kInfo, SEVERITY_INFO) X(Severity::kWarning, SEVERITY_WARNING)            \
   X(Severity::kError, SEVERITY_ERROR) X(Severity::kCritical, SEVERITY_CRITICAL)
+#define MVIP_COMMAND_KIND_VALUES(X) \
+  X(CommandKind::kModeChange, COMMAND_MODE_CHANGE) X(CommandKind::kAckFault, COMMAND_ACK_FAULT)
 
 // Number of enumerators, for range checks of values read off the wire.
 template <class E> constexpr std::uint32_t enum_count();
@@ -51,6 +54,7 @@ template <> constexpr std::uint32_t enum_count<Mode>() { return 6; }
 template <> constexpr std::uint32_t enum_count<ComponentState>() { return 5; }
 template <> constexpr std::uint32_t enum_count<AckStage>() { return 5; }
 template <> constexpr std::uint32_t enum_count<Severity>() { return 4; }
+template <> constexpr std::uint32_t enum_count<CommandKind>() { return 2; }
 
 // ---- IDL bounds
 inline constexpr std::size_t kComponentNameMax = 32;
@@ -154,9 +158,10 @@ struct ModeCommand {  // mode.idl
   std::string issuer;
   std::uint64_t issued_ns = 0;
   double timeout_s = 0.0;
+  CommandKind kind = CommandKind::kModeChange;
   bool operator==(const ModeCommand&) const = default;
 };
-#define MVIP_MODE_COMMAND_FIELDS(F) F(command_id) F(requested_mode) F(issuer) F(issued_ns) F(timeout_s)
+#define MVIP_MODE_COMMAND_FIELDS(F) F(command_id) F(requested_mode) F(issuer) F(issued_ns) F(timeout_s) F(kind)
 
 struct CommandAck {  // mode.idl; keyed by command_id
   std::uint64_t command_id = 0;
@@ -166,10 +171,11 @@ struct CommandAck {  // mode.idl; keyed by command_id
   std::uint64_t stamp_ns = 0;
   std::string issuer;
   std::string reason;
+  CommandKind kind = CommandKind::kModeChange;
   bool operator==(const CommandAck&) const = default;
 };
 #define MVIP_COMMAND_ACK_FIELDS(F) \
-  F(command_id) F(stage) F(requested_mode) F(current_mode) F(stamp_ns) F(issuer) F(reason)
+  F(command_id) F(stage) F(requested_mode) F(current_mode) F(stamp_ns) F(issuer) F(reason) F(kind)
 
 struct ModeState {  // mode.idl
   std::uint64_t seq = 0;
@@ -247,5 +253,6 @@ const char* to_string(Mode m);
 const char* to_string(ComponentState s);
 const char* to_string(AckStage s);
 const char* to_string(Severity s);
+const char* to_string(CommandKind k);
 
 }  // namespace mvip::msg

@@ -21,6 +21,9 @@
 
 namespace mvip::health {
 
+// Event code of an acknowledged emergency lock (docs/icd.md event codes).
+inline constexpr std::uint32_t kFaultAcknowledgedEvent = 410;
+
 class ModeManager {
  public:
   // Starts LOCKED. Throws std::invalid_argument naming a bad config field.
@@ -29,6 +32,9 @@ class ModeManager {
   // One ModeCommand: [ACCEPTED, EXECUTING (, COMPLETED|FAILED)], possibly
   // preceded by the FAILED ack of a command a LOCK preempts, or [REJECTED]
   // alone with a reason naming the current mode and the commands it accepts.
+  // An ACK_FAULT command in EMERGENCY_LOCKED, once the fault has cleared,
+  // completes at once and moves the mode to LOCKED; LEVITATE is refused in
+  // EMERGENCY_LOCKED until then.
   std::vector<msg::CommandAck> handle(const msg::ModeCommand& cmd, std::uint64_t now_ns);
 
   // One observation: completes the executing command when its goal holds,
@@ -56,6 +62,10 @@ class ModeManager {
   };
 
   std::optional<std::string> refusal(const msg::ModeCommand& cmd) const;
+  std::optional<std::string> timeout_refusal(const msg::ModeCommand& cmd) const;
+  std::optional<std::string> busy_refusal(const msg::ModeCommand& cmd) const;
+  std::optional<std::string> ack_fault_refusal(const msg::ModeCommand& cmd) const;
+  std::vector<msg::CommandAck> acknowledge_fault(const msg::ModeCommand& cmd, std::uint64_t now_ns);
   std::optional<std::string> precondition_refusal(msg::Mode requested) const;
   std::vector<msg::CommandAck> start(const msg::ModeCommand& cmd, std::uint64_t now_ns);
   void check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>& acks);
@@ -80,6 +90,7 @@ class ModeManager {
   std::optional<std::uint64_t> locking_deadline_ns_;  // uncommanded LOCKING (after a failed LEVITATE)
   PlatformObservation last_obs_;
   bool fault_cleared_ = true;  // false from an emergency order until an observation shows no fault
+  std::string emergency_reason_;  // of the last emergency lock, for the operator
   SettleTracker settle_;
   CommandIdWindow ids_;
   std::vector<msg::Event> events_;

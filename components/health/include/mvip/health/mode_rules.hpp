@@ -22,10 +22,12 @@ bool is_commandable(msg::Mode requested);
 bool is_floating(msg::Mode mode);
 
 // Whether `current` accepts a command for `requested`, before the dynamic
-// preconditions. LOCK is accepted in every mode.
+// preconditions. LOCK is accepted in every mode; EMERGENCY_LOCKED accepts no
+// other mode command (the operator's ACK_FAULT, not a mode, leaves it).
 bool table_allows(msg::Mode current, msg::Mode requested);
 
-// "LEVITATE, LOCK": the commands `current` accepts, for rejection reasons.
+// "LEVITATE, LOCK": the commands `current` accepts, for rejection reasons
+// ("LOCK, ACK_FAULT" in EMERGENCY_LOCKED).
 std::string allowed_commands(msg::Mode current);
 
 // The operator's name of a command: "LOCK" for kLocked, else the mode name.

@@ -32,6 +32,9 @@ class CommandClient {
   // NoHealthError if no health reader matched within the match timeout.
   CommandOutcome command_mode(msg::Mode mode, double goal_timeout_s, std::chrono::milliseconds wait,
                               const std::function<void(const msg::CommandAck&)>& on_stage = {});
+  // The same for any command kind; ACK_FAULT ignores `mode` (sent as LOCKED).
+  CommandOutcome command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s, std::chrono::milliseconds wait,
+                         const std::function<void(const msg::CommandAck&)>& on_stage = {});
 
   // How long to wait for health's endpoints to match before sending (5 s:
   // discovery of a new process now and then waits for the peers' next
@@ -45,7 +48,7 @@ class CommandClient {
 
  private:
   void await_health() const;
-  msg::ModeCommand make_command(msg::Mode mode, double goal_timeout_s) const;
+  msg::ModeCommand make_command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s) const;
 
   std::string issuer_;
   std::unique_ptr<bus::Writer<msg::ModeCommand>> writer_;

@@ -1,4 +1,4 @@
-// The four subcommands of mvip-ground, each on a participant it is given and
+// The subcommands of mvip-ground, each on a participant it is given and
 // writing to `out` / `err`; they return the process's exit code:
 //   0 success; 1 the command was REJECTED or FAILED; 2 bad arguments or
 //   configuration; 3 nothing answered in time (no final ack, no health
@@ -23,6 +23,11 @@ struct ModeArgs {
   std::string issuer = "console";
 };
 int run_mode(bus::Participant& participant, const ModeArgs& args, std::ostream& out, std::ostream& err);
+
+// ack-fault: the operator's acknowledgement of an emergency lock (an
+// ACK_FAULT ModeCommand), with the same stages and exit codes as a mode
+// command. mode_name and goal_timeout_s are not used.
+int run_ack_fault(bus::Participant& participant, const ModeArgs& args, std::ostream& out, std::ostream& err);
 
 // Every bus subcommand first waits this long at most for a peer to be
 // discovered (BusView::await_peer), then listens for its own time.

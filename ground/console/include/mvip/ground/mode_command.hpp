@@ -19,6 +19,10 @@ msg::Mode parse_mode_name(const std::string& name);
 // (not the mode LOCKED it requests); other modes by their mode name.
 std::string command_name(msg::Mode mode);
 
+// The name of what an ack is about: "ACK_FAULT" for an acknowledgement,
+// else command_name(requested_mode).
+std::string command_name(const msg::CommandAck& ack);
+
 // "levitate, isolate, calibrate, lock": for help texts and error messages.
 std::string valid_mode_names();
 

@@ -38,7 +38,9 @@ ControlLaw::ControlLaw(const core::PlatformConfig& platform, const ControlLawCon
       setpoints_(config.setpoint),
       sweep_(config.sweep),
       excitation_(config.excitation, platform.mass_kg, platform.inertia_kgm2),
+      approach_(config.approach, 1.0 / platform.control.loop_rate_hz),
       config_(validated(config)),
+      mass_kg_(platform.mass_kg),
       telemetry_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / config.telemetry_rate_hz))),
       frame_period_ns_(static_cast<std::uint64_t>(std::llround(1e9 / platform.control.loop_rate_hz))) {
   controller_.set_mode(core::ControlMode::kLevitate);
@@ -72,6 +74,14 @@ RectificationOutcome ControlLaw::apply_calibration(const msg::CalibrationResult&
   controller_.set_rectification(result.rectification);
   ++counters_.rectifications_applied;
   return {true, {}};
+}
+
+// Clamped: nothing of the last floating period may reach the next one.
+void ControlLaw::reset_running_state() {
+  armed_ = false;  // the next floating step restarts the loops from rest
+  sweeping_ = false;
+  setpoints_ = SetpointProgram(config_.setpoint);
+  approach_.on_locked();
 }
 
 bool ControlLaw::accept_seq(std::uint64_t seq) {
@@ -118,11 +128,11 @@ StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t n
     return StepOutcome::kRejected;
   }
   last_step_rejected_ = false;
+  approach_.observe_stator(estimate.stator_accel);
   core::Vec6 wrench = core::Vec6::Zero();
   StepOutcome outcome = StepOutcome::kZeroLocked;
   if (is_locked(mode_)) {
-    armed_ = false;  // the next floating step restarts the loops from rest
-    sweeping_ = false;
+    reset_running_state();
     ++counters_.zero_locked;
   } else {
     const core::Pose measured = core::Pose::from_vector(estimate.pose);
@@ -139,7 +149,11 @@ StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t n
     // machine runs, and a sweep or circle timed by them would not be the one
     // the physics sees (nor the same twice). In real time the two agree.
     const std::uint64_t frame_ns = estimate.sensor_seq * frame_period_ns_;
-    const core::Vec6 virtual_wrench = controller_.step(setpoint_at(frame_ns), measured, accel);
+    const bool locking = mode_ == Mode::kLocking;
+    const core::Pose reference = approach_.setpoint(locking, setpoint_at(frame_ns));
+    core::Vec6 virtual_wrench = controller_.step(reference, measured, accel);
+    approach_.follow(locking || mode_ == Mode::kLevitate);  // free of the stator in ISOLATE, CALIBRATE
+    virtual_wrench.head<3>() += approach_.feed_forward(mass_kg_);
     wrench = linearisation_.command_wrench(virtual_wrench, estimate.pose, estimate.velocity);
     if (sweeping_) wrench += excitation_.at(calibration_time_s(frame_ns));  // in the WrenchCommand: the RLS regressor sees it
     outcome = StepOutcome::kCommanded;

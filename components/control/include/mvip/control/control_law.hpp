@@ -11,6 +11,14 @@
 // 6 mm circle); in CALIBRATE the centre plus a small sweep-sine (CalibrationSweep).
 // The loops' F_T' goes through FeedbackLinearisation (cable + gravity of the
 // platform) to the commanded F_C.
+// LOCKING returns the setpoint to the centre at a bounded rate; a
+// stator-following feed-forward makes the floater move with the stator while
+// clamped, in LEVITATE and in LOCKING, and fades out in ISOLATE and CALIBRATE
+// (LockApproach), so that neither releasing nor clamping a floater against a
+// moving stator kicks it. Every locked step resets the running
+// state (loops, setpoint program, sweep, LockApproach): LEVITATE after any
+// number of cycles starts like the first. An applied rectification is
+// calibration data and is kept across cycles.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +27,7 @@
 #include "mvip/bus/messages.hpp"
 #include "mvip/control/calibration_excitation.hpp"
 #include "mvip/control/calibration_sweep.hpp"
+#include "mvip/control/lock_approach.hpp"
 #include "mvip/control/setpoint_program.hpp"
 #include "mvip/core/feedback_linearisation.hpp"
 #include "mvip/core/platform_config.hpp"
@@ -37,6 +46,7 @@ struct ControlLawConfig {
   SweepConfig sweep{};                   // CALIBRATE setpoint
   ExcitationConfig excitation{};         // CALIBRATE wrench chirp on top of it
   SetpointSpec setpoint{};               // ISOLATE setpoint program (centre by default)
+  LockApproachConfig approach{};         // lift-off and LOCKING rate limits
 };
 
 enum class StepOutcome { kCommanded, kZeroLocked, kIgnored, kRejected };
@@ -91,9 +101,11 @@ class ControlLaw {
   const ControlCounters& counters() const { return counters_; }
   const core::PlatformController& controller() const { return controller_; }
   const char* last_rejection() const { return last_rejection_; }
+  const LockApproach& approach() const { return approach_; }
 
  private:
   bool accept_seq(std::uint64_t seq);
+  void reset_running_state();
   bool last_step_rejected_ = false;
   core::Pose setpoint_at(std::uint64_t stamp_ns);
   double calibration_time_s(std::uint64_t frame_ns) const;
@@ -104,7 +116,9 @@ class ControlLaw {
   SetpointProgram setpoints_;
   CalibrationSweep sweep_;
   CalibrationExcitation excitation_;
+  LockApproach approach_;
   ControlLawConfig config_;
+  double mass_kg_;
   std::uint64_t telemetry_period_ns_;
   std::uint64_t frame_period_ns_;  // one sensor frame: the setpoints' clock
 

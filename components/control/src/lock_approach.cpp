@@ -1,0 +1,61 @@
+#include "mvip/control/lock_approach.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace mvip::control {
+namespace {
+
+double positive(double v, const char* name) {
+  if (!(std::isfinite(v) && v > 0.0)) throw std::invalid_argument(std::string("LockApproachConfig: ") + name + " must be finite and > 0");
+  return v;
+}
+
+}  // namespace
+
+LockApproach::LockApproach(const LockApproachConfig& c, double period_s)
+    : weight_step_(positive(period_s, "period_s") / positive(c.fade_s, "fade_s")) {
+  const double v = positive(c.return_speed_mps, "return_speed_mps") * period_s;
+  const double w = positive(c.return_rate_radps, "return_rate_radps") * period_s;
+  max_step_ << v, v, v, w, w, w;
+  const double tau = 1.0 / (2.0 * std::numbers::pi * positive(c.stator_highpass_hz, "stator_highpass_hz"));
+  hp_pole_ = tau / (tau + period_s);
+}
+
+void LockApproach::observe_stator(const core::Vec3& reading) {
+  if (!reading.allFinite()) return;  // hold the last output; control rejects such an estimate anyway
+  if (!hp_started_) {  // start at rest on the first reading: gravity and bias never pass
+    hp_started_ = true;
+    stator_in_ = reading;
+  }
+  stator_hp_ = hp_pole_ * (stator_hp_ + reading - stator_in_);
+  stator_in_ = reading;
+}
+
+void LockApproach::on_locked() {
+  weight_ = 1.0;
+  returning_ = false;
+  last_.setZero();
+}
+
+core::Pose LockApproach::setpoint(bool locking, const core::Pose& setpoint) {
+  if (!locking) {
+    returning_ = false;
+    last_ = setpoint.as_vector();
+    return setpoint;
+  }
+  returning_ = true;  // from last_, the setpoint flown until now
+  const core::Vec6 step = (-last_).cwiseMax(-max_step_).cwiseMin(max_step_);
+  last_ += step;
+  return core::Pose::from_vector(last_);
+}
+
+double LockApproach::follow(bool following) {
+  weight_ = std::clamp(weight_ + (following ? weight_step_ : -weight_step_), 0.0, 1.0);
+  return weight_;
+}
+
+}  // namespace mvip::control

@@ -1,0 +1,124 @@
+// Mode cycling in the control law: every locked step clears the running state
+// (loops, setpoint program, sweep, stator following), so a LEVITATE after any
+// number of LEVITATE / ISOLATE / CALIBRATE / LOCKING cycles commands exactly
+// what the first did; the rectification, calibration data, is kept. Lifted
+// off, in LEVITATE and in LOCKING the floater follows a moving stator; in
+// ISOLATE it fades free of it (LockApproach).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "law_fixture.hpp"
+#include "mvip/control/control_law.hpp"
+
+namespace mvip::control {
+namespace {
+
+using msg::Mode;
+using test::mode_state;
+using test::tuned_platform;
+
+// Estimate k (seq k + 1) of a floater off centre and moving, optionally on a
+// shaking stator, repeating every 10 s (20000 frames): every loop state is non-trivial.
+msg::StateEstimate busy_estimate(std::uint64_t k, bool shaking = true) {
+  msg::StateEstimate e = test::estimate(k);
+  const double t = static_cast<double>(k % 20000) / 2000.0;
+  e.pose << 30e-6 * std::sin(7 * t), -20e-6, 10e-6 * std::cos(3 * t), 1e-4, -2e-4 * std::sin(t), 0.0;
+  e.velocity << 1e-5, 0.0, -1e-5, 0.0, 1e-4, 0.0;
+  e.floater_accel << 0.01 * std::sin(40 * t), 0.0, 0.0;
+  if (shaking) e.stator_accel << 0.5 * std::sin(2 * std::numbers::pi * 3 * t), 0.0, 0.0;
+  return e;
+}
+
+struct Driver {
+  ControlLaw law;
+  std::uint64_t k = 0;
+  bool shaking = true;
+  explicit Driver(const ControlLawConfig& c = {}) : law(tuned_platform(), c) {}
+  // `n` steps in `mode`; the wrenches commanded.
+  std::vector<core::Vec6> run(Mode mode, int n) {
+    law.set_mode_state(mode_state(mode));
+    std::vector<core::Vec6> out;
+    msg::WrenchCommand cmd;
+    for (int i = 0; i < n; ++i, ++k) {
+      law.step(busy_estimate(k, shaking), 5, cmd);
+      out.push_back(cmd.wrench);
+    }
+    return out;
+  }
+};
+
+ControlLawConfig with_offset_program() {
+  ControlLawConfig c;
+  c.setpoint = parse_setpoint_spec("offset:0.001,0,0");
+  c.setpoint.start_s = 0.1;
+  return c;
+}
+
+// Without stator motion: the stator filter is a sensor filter that runs in
+// every mode (not running state), and its input differs between cycles.
+TEST(ControlLawCycles, LevitateAfterAnyNumberOfCyclesCommandsWhatTheFirstDid) {
+  Driver d(with_offset_program());
+  d.shaking = false;
+  d.run(Mode::kLocked, 20000);  // each LEVITATE starts at the same estimate of the 10 s pattern
+  const auto first = d.run(Mode::kLevitate, 3000);
+  d.run(Mode::kIsolate, 4000);  // the offset program runs
+  d.run(Mode::kLocking, 3000);
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    d.run(Mode::kLocked, 20000 - static_cast<int>(d.k % 20000));
+    const auto again = d.run(Mode::kLevitate, 3000);
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      ASSERT_LE((again[i] - first[i]).norm(), 1e-12 * (1.0 + first[i].norm())) << "cycle " << cycle << " step " << i << ": "
+                                                      << again[i].transpose() << " vs " << first[i].transpose();
+    }
+    d.run(cycle == 1 ? Mode::kCalibrate : Mode::kIsolate, 5000);
+    d.run(cycle == 2 ? Mode::kEmergencyLocked : Mode::kLocking, 2000);
+  }
+}
+
+TEST(ControlLawCycles, AnAppliedRectificationIsKeptAcrossCycles) {
+  Driver d;
+  msg::CalibrationResult r;
+  r.run_id = 1;
+  r.converged = true;
+  r.rectification = core::Mat6::Identity() * 1.02;
+  ASSERT_TRUE(d.law.apply_calibration(r).applied);
+  d.run(Mode::kLevitate, 100);
+  d.run(Mode::kLocked, 100);
+  d.run(Mode::kLevitate, 1);
+  EXPECT_TRUE(d.law.controller().rectification().isApprox(r.rectification));
+}
+
+TEST(ControlLawCycles, LiftOffFromAShakenStatorStartsByFollowingIt) {
+  Driver d;
+  d.run(Mode::kLocked, 20250);  // 10 s clamped (the stator filter has settled), stopping mid-swing
+  const auto w = d.run(Mode::kLevitate, 1);
+  const double stator = busy_estimate(d.k - 1).stator_accel(0);
+  // Loops from rest at the clamped pose: the first command is the feed-forward m * a_stator.
+  ASSERT_GT(std::abs(stator), 0.1) << "pick a frame where the stator accelerates";
+  // Within 4 % of the 0.5 m/s^2 amplitude: the high-pass's 1 degree of phase at 3 Hz, the cable term.
+  EXPECT_NEAR(w[0](0), 8.0 * stator, 0.04 * 8.0 * 0.5) << "the floater keeps moving with the stator";
+  d.run(Mode::kLevitate, 4000);
+  EXPECT_EQ(d.law.approach().weight(), 1.0) << "LEVITATE holds the centre of the moving stator";
+  d.run(Mode::kIsolate, 2000);
+  EXPECT_NEAR(d.law.approach().weight(), 0.5, 1e-9);
+  d.run(Mode::kIsolate, 2000);
+  EXPECT_EQ(d.law.approach().weight(), 0.0) << "isolating: inertially free of the stator";
+}
+
+TEST(ControlLawCycles, LockingFadesTheStatorFollowingBackIn) {
+  Driver d;
+  d.run(Mode::kLevitate, 100);
+  d.run(Mode::kIsolate, 5000);
+  ASSERT_EQ(d.law.approach().weight(), 0.0);
+  d.run(Mode::kLocking, 2000);
+  EXPECT_NEAR(d.law.approach().weight(), 0.5, 1e-9);
+  d.run(Mode::kLocking, 2000);
+  EXPECT_EQ(d.law.approach().weight(), 1.0);
+  EXPECT_TRUE(d.law.approach().returning());
+}
+
+}  // namespace
+}  // namespace mvip::control

@@ -18,4 +18,5 @@ target_link_libraries(mvip_bus PUBLIC mvip_bus_api PRIVATE mvip_bus_fastdds mvip
 file(GLOB MVIP_BUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
 if(MVIP_BUS_TESTS)
   mvip_add_test(NAME mvip_bus_tests SOURCES ${MVIP_BUS_TESTS} LIBS mvip_bus LABELS unit TIMEOUT 60)
+  target_compile_definitions(mvip_bus_tests PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds")
 endif()

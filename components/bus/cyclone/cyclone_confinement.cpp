@@ -54,6 +54,7 @@ struct Findings {
   std::string allow_multicast;  // empty: not set (Cyclone's default allows multicast)
   int interfaces = 0;
   int peers = 0;
+  std::string shared_memory;  // SharedMemory/Enable; empty: not set (off)
 };
 
 void inspect_general(const XMLElement* general, Findings& f) {
@@ -79,6 +80,13 @@ void inspect_discovery(const XMLElement* discovery, Findings& f) {
   });
 }
 
+// Shared memory (iceoryx) never leaves the host: it needs no check of its
+// own, and it does not replace the network checks above (discovery and
+// every Fast DDS peer still use UDP on the named interface).
+void inspect_shared_memory(const XMLElement* shm, Findings& f) {
+  for_children(shm, "Enable", [&](const XMLElement* e) { f.shared_memory = lower(trim(e->GetText() ? e->GetText() : "")); });
+}
+
 bool applies(const XMLElement* domain, std::uint32_t domain_id) {
   const std::string id = lower(attribute(domain, "Id"));
   return id.empty() || id == "any" || id == std::to_string(domain_id);
@@ -100,6 +108,7 @@ Findings inspect(const tinyxml2::XMLDocument& doc, const std::string& source, st
     ++f.applicable_domains;
     for_children(c, "General", [&](const XMLElement* g) { inspect_general(g, f); });
     for_children(c, "Discovery", [&](const XMLElement* d) { inspect_discovery(d, f); });
+    for_children(c, "SharedMemory", [&](const XMLElement* m) { inspect_shared_memory(m, f); });
   }
   return f;
 }
@@ -127,7 +136,7 @@ std::string read_file(const std::string& path, const std::string& source) {
 
 }  // namespace
 
-std::string load_confined_config(const std::string& uri, std::uint32_t domain_id) {
+CheckedConfig load_confined_config(const std::string& uri, std::uint32_t domain_id) {
   const std::string spec = trim(uri);
   if (spec.empty()) {
     throw ConfinementError(
@@ -144,14 +153,20 @@ std::string load_confined_config(const std::string& uri, std::uint32_t domain_id
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw ConfinementError("Cyclone DDS configuration " + source + " is malformed XML: " + doc.ErrorStr());
   }
-  check(inspect(doc, source, domain_id), source, domain_id);
-  return xml;
+  const Findings f = inspect(doc, source, domain_id);
+  check(f, source, domain_id);
+  if (!f.shared_memory.empty() && f.shared_memory != "true" && f.shared_memory != "false") {
+    refuse(source, "SharedMemory/Enable is '" + f.shared_memory + "', must be true or false");
+  }
+  return CheckedConfig{xml, source, f.shared_memory == "true"};
 }
 
 }  // namespace mvip::bus::cyclone
 
 namespace mvip::bus::detail {
 std::string confined_cyclone_config(const ParticipantConfig& config) {
-  return cyclone::load_confined_config(config.cyclone_uri, config.domain_id);
+  const auto checked = cyclone::load_confined_config(config.cyclone_uri, config.domain_id);
+  if (checked.shared_memory) cyclone::require_roudi(checked.source);
+  return checked.xml;
 }
 }  // namespace mvip::bus::detail

@@ -93,8 +93,9 @@ dds_qos_t* make_qos(const QosSpec& s) {
 }
 
 CycloneParticipant::CycloneParticipant(const ParticipantConfig& config) : config_(config) {
-  const std::string xml = load_confined_config(config.cyclone_uri, config.domain_id);
-  acquire_domain(config.domain_id, xml);
+  const CheckedConfig checked = load_confined_config(config.cyclone_uri, config.domain_id);
+  if (checked.shared_memory) require_roudi(checked.source);
+  acquire_domain(config.domain_id, checked.xml);
   try {
     QosPtr qos(dds_create_qos(), &dds_delete_qos);
     if (!config.name.empty()) dds_qset_entity_name(qos.get(), config.name.c_str());

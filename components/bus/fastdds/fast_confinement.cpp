@@ -14,7 +14,11 @@
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/SocketTransportDescriptor.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "fast_core.hpp"
@@ -51,7 +55,18 @@ void load_profile_file(const ParticipantConfig& c) {
   }
 }
 
-void check_transports(const ParticipantConfig& c, const dds::DomainParticipantQos& qos) {
+namespace rtps = eprosima::fastdds::rtps;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+using eprosima::fastdds::rtps::LocatorList;
+
+// Shared memory (SHM transport, and data sharing, which needs no transport)
+// never leaves the host, so it is confined by nature. A socket transport is
+// confined by its whitelist. Every profile keeps a whitelisted UDPv4
+// transport: discovery runs over it, and Cyclone DDS ignores Fast's SHM
+// locators, so without UDP no Cyclone participant could reach this one.
+// Returns the whitelisted addresses.
+std::set<std::string> check_transports(const ParticipantConfig& c, const dds::DomainParticipantQos& qos) {
   const auto& transport = qos.transport();
   const std::string profile = "profile '" + c.fastdds_profile_name + "'";
   if (transport.use_builtin_transports) {
@@ -59,11 +74,42 @@ void check_transports(const ParticipantConfig& c, const dds::DomainParticipantQo
                         "by multicast); set it false and name a whitelisted userTransport");
   }
   if (transport.user_transports.empty()) refuse(c, profile + " names no userTransports");
+  std::set<std::string> whitelist;
+  bool udp = false;
   for (const auto& descriptor : transport.user_transports) {
-    auto socket = std::dynamic_pointer_cast<eprosima::fastdds::rtps::SocketTransportDescriptor>(descriptor);
-    if (socket && socket->interfaceWhiteList.empty()) {
+    if (std::dynamic_pointer_cast<rtps::SharedMemTransportDescriptor>(descriptor)) continue;
+    auto socket = std::dynamic_pointer_cast<rtps::SocketTransportDescriptor>(descriptor);
+    if (!socket) refuse(c, profile + " has a transport that is neither UDP/TCP nor SHM; only those are checked");
+    if (socket->interfaceWhiteList.empty()) {
       refuse(c, profile + " has a UDP/TCP transport with an empty interfaceWhiteList "
                           "(it would bind every interface); whitelist the interfaces to use, e.g. 127.0.0.1");
+    }
+    whitelist.insert(socket->interfaceWhiteList.begin(), socket->interfaceWhiteList.end());
+    udp = udp || std::dynamic_pointer_cast<rtps::UDPv4TransportDescriptor>(descriptor) != nullptr;
+  }
+  if (!udp) {
+    refuse(c, profile + " has no whitelisted UDPv4 transport: discovery and every Cyclone DDS peer (which ignores "
+                        "Fast DDS's SHM locators) need one; keep UDPv4 on 127.0.0.1 next to SHM");
+  }
+  return whitelist;
+}
+
+// Multicast reaches whatever listens on the group; a unicast locator the
+// whitelist does not hold would be announced to peers but never bound.
+void check_locators(const ParticipantConfig& c, const dds::DomainParticipantQos& qos,
+                    const std::set<std::string>& whitelist) {
+  const auto& wire = qos.wire_protocol();
+  const std::string profile = "profile '" + c.fastdds_profile_name + "'";
+  if (!wire.builtin.metatrafficMulticastLocatorList.empty() || !wire.default_multicast_locator_list.empty()) {
+    refuse(c, profile + " has a multicast locator list; the project's DDS is unicast only");
+  }
+  for (const LocatorList* list : {&wire.builtin.metatrafficUnicastLocatorList, &wire.default_unicast_locator_list}) {
+    for (const Locator_t& locator : *list) {
+      if (locator.kind == LOCATOR_KIND_SHM) continue;
+      const std::string address = IPLocator::ip_to_string(locator);
+      if (locator.kind != LOCATOR_KIND_UDPv4 || whitelist.count(address) == 0) {
+        refuse(c, profile + " has a unicast locator " + address + " that is not a whitelisted UDPv4 address");
+      }
     }
   }
 }
@@ -79,7 +125,7 @@ dds::DomainParticipantQos confined_participant_qos(const ParticipantConfig& conf
     refuse(config, "no participant profile named '" + config.fastdds_profile_name +
                        "' (MVIP_FASTDDS_PROFILE_NAME) among the loaded profiles");
   }
-  check_transports(config, qos);
+  check_locators(config, qos, check_transports(config, qos));
   return qos;
 }
 

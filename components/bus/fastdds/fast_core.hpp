@@ -27,9 +27,10 @@ namespace dds = eprosima::fastdds::dds;
 dds::DomainParticipantQos confined_participant_qos(const ParticipantConfig& config);
 
 // The single QosSpec -> Fast DDS translation, for writers and readers alike
-// (instantiated for DataWriterQos and DataReaderQos in fast_participant.cpp).
+// (instantiated for DataWriterQos and DataReaderQos in fast_participant.cpp);
+// `config` says whether data-sharing delivery may be used.
 template <class EndpointQos>
-void apply_qos(const QosSpec& spec, EndpointQos& qos);
+void apply_qos(const QosSpec& spec, const ParticipantConfig& config, EndpointQos& qos);
 
 struct FastCore {
   FastCore(const ParticipantConfig& config, const dds::DomainParticipantQos& qos);

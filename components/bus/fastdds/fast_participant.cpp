@@ -29,7 +29,7 @@ void set_partitions(const ParticipantConfig& config, EntityQos& qos) {
 }  // namespace
 
 template <class EndpointQos>
-void apply_qos(const QosSpec& spec, EndpointQos& qos) {
+void apply_qos(const QosSpec& spec, const ParticipantConfig& config, EndpointQos& qos) {
   qos.reliability().kind = spec.reliability == Reliability::kReliable ? dds::RELIABLE_RELIABILITY_QOS
                                                                        : dds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind = spec.durability == Durability::kTransientLocal ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
@@ -50,12 +50,17 @@ void apply_qos(const QosSpec& spec, EndpointQos& qos) {
   if (spec.max_samples > 0 && qos.resource_limits().allocated_samples > spec.max_samples) {
     qos.resource_limits().allocated_samples = spec.max_samples;
   }
-  // AUTO (the default) falls back to the transport for keyed or unbounded
-  // types; ON would refuse keyed types.
-  qos.data_sharing().automatic();
+  // AUTO falls back to the transport for keyed or unbounded types (ON would
+  // refuse keyed types); OFF sends every sample through the transports of
+  // the profile (docs/performance.md measures both).
+  if (config.fastdds_data_sharing) {
+    qos.data_sharing().automatic();
+  } else {
+    qos.data_sharing().off();
+  }
 }
-template void apply_qos(const QosSpec&, dds::DataWriterQos&);
-template void apply_qos(const QosSpec&, dds::DataReaderQos&);
+template void apply_qos(const QosSpec&, const ParticipantConfig&, dds::DataWriterQos&);
+template void apply_qos(const QosSpec&, const ParticipantConfig&, dds::DataReaderQos&);
 
 FastCore::FastCore(const ParticipantConfig& c, const dds::DomainParticipantQos& confined) : config(c) {
   dds::DomainParticipantQos qos = confined;

@@ -2,6 +2,8 @@
 // participant announce itself beyond the configured interfaces, with a
 // ConfinementError that says what is wrong, and accepts the confined ones in
 // every accepted form (file://, plain path, inline XML).
+#include <sys/stat.h>
+
 #include <cstdlib>
 #include <fstream>
 
@@ -16,11 +18,12 @@ struct Xml {
   std::string multicast = "<AllowMulticast>false</AllowMulticast>";
   std::string interfaces = R"(<Interfaces><NetworkInterface name="lo"/></Interfaces>)";
   std::string peers = R"(<Peers><Peer address="127.0.0.1"/></Peers>)";
+  std::string in_domain;  // after <Discovery>, inside <Domain>
   std::string extra;
   std::string text() const {
     return "<?xml version=\"1.0\"?>\n<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain" + domain_attr + "><General>" +
            interfaces + multicast + "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
-           "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>" + peers + "</Discovery></Domain>" + extra +
+           "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>" + peers + "</Discovery>" + in_domain + "</Domain>" + extra +
            "</CycloneDDS>";
   }
 };
@@ -120,6 +123,53 @@ TEST(CycloneConfinement, ConfinedConfigIsAcceptedInEveryForm) {
   for (const std::string& uri : {"file://" + path, path, Xml{}.text()}) {
     EXPECT_EQ(refusal(uri), "") << uri;
   }
+}
+
+const std::string kSharedMemory = "<SharedMemory><Enable>true</Enable></SharedMemory>";
+
+TEST(CycloneConfinement, SharedMemoryDoesNotExcuseMulticastOrAMissingInterface) {
+  Xml x;
+  x.in_domain = kSharedMemory;
+  x.multicast = "<AllowMulticast>true</AllowMulticast>";
+  expect_refused(x.text(), "AllowMulticast is 'true'");
+  x = Xml{};
+  x.in_domain = kSharedMemory;
+  x.interfaces.clear();
+  expect_refused(x.text(), "NetworkInterface");
+  x = Xml{};
+  x.in_domain = kSharedMemory;
+  x.peers.clear();
+  expect_refused(x.text(), "Peer");
+}
+
+TEST(CycloneConfinement, SharedMemoryEnableMustBeABoolean) {
+  Xml x;
+  x.in_domain = "<SharedMemory><Enable>maybe</Enable></SharedMemory>";
+  expect_refused(x.text(), "SharedMemory/Enable is 'maybe'");
+}
+
+bool roudi_socket_present() {
+  struct stat st {};
+  return ::stat("/tmp/roudi", &st) == 0;
+}
+
+// Confined + shared memory passes the confinement check; what decides then
+// is iceoryx's RouDi: without it the bus refuses (a BusError that says to
+// start iox-roudi) instead of letting iceoryx wait for it.
+TEST(CycloneConfinement, ShippedSharedMemoryFileIsConfinedAndNeedsRoudi) {
+  ParticipantConfig c = cyclone_config("cyclone_shm");
+  c.cyclone_uri = "file://" MVIP_DDS_CONFIG_DIR "/cyclonedds-loopback-shm.xml";
+  if (roudi_socket_present()) GTEST_SKIP() << "an iceoryx RouDi runs on this host: the refusal cannot be shown";
+  try {
+    create_participant(c);
+    FAIL() << "created a shared-memory participant without RouDi";
+  } catch (const ConfinementError& e) {
+    FAIL() << "the shipped shared-memory configuration was refused as unconfined: " << e.what();
+  } catch (const BusError& e) {
+    EXPECT_NE(std::string(e.what()).find("no iceoryx RouDi daemon answers"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cyclonedds-loopback-shm.xml"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(refusal(Xml{}.text()), "");  // the refusal left no half-created domain behind
 }
 
 TEST(CycloneConfinement, ShippedLoopbackFileIsAccepted) {

@@ -113,6 +113,91 @@ TEST(FastConfinement, WhitelistedProfileIsAccepted) {
   EXPECT_NE(create_participant(with_profile(file, "mvip_whitelisted")), nullptr);
 }
 
+// A profile with the given transport descriptors (ids `<profile>_<n>`) and
+// extra <rtps> content, for the transport and locator rules.
+std::string transports_xml(const std::string& profile, const std::vector<std::string>& descriptors,
+                           const std::string& rtps_extra = "") {
+  std::string list, ids;
+  for (std::size_t i = 0; i < descriptors.size(); ++i) {
+    const std::string id = profile + "_" + std::to_string(i);
+    list += "<transport_descriptor><transport_id>" + id + "</transport_id>" + descriptors[i] + "</transport_descriptor>";
+    ids += "<transport_id>" + id + "</transport_id>";
+  }
+  return R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
+  <transport_descriptors>)" + list + R"(</transport_descriptors>
+  <participant profile_name=")" + profile + R"("><rtps>
+    <useBuiltinTransports>false</useBuiltinTransports>
+    <userTransports>)" + ids + "</userTransports>" + rtps_extra + R"(
+  </rtps></participant>
+</profiles></dds>
+)";
+}
+const std::string kShm = "<type>SHM</type>";
+const std::string kConfinedUdp = "<type>UDPv4</type>" + kWhitelist;
+std::string locator(const std::string& address) {
+  return "<locator><udpv4><address>" + address + "</address></udpv4></locator>";
+}
+
+TEST(FastConfinement, SharedMemoryNextToWhitelistedUdpIsAccepted) {
+  const auto file = write_profile_file("shm_udp", transports_xml("mvip_shm_udp", {kShm, kConfinedUdp}));
+  auto pub = create_participant(with_profile(file, "mvip_shm_udp"));
+  auto sub = create_participant(with_profile(file, "mvip_shm_udp"));
+  auto reader = sub->create_reader(topics::kCoilCurrents);
+  auto writer = pub->create_writer(topics::kCoilCurrents);
+  ASSERT_TRUE(writer->wait_for_readers(1, 5000ms));
+  msg::CoilCurrents sample{};
+  sample.seq = 7;
+  writer->write(sample);
+  const auto got = take_at_least(*reader, 1);
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got.front().data.seq, 7u);
+}
+
+TEST(FastConfinement, SharedMemoryWithoutUdpIsRefused) {
+  const auto file = write_profile_file("shm_only", transports_xml("mvip_shm_only", {kShm}));
+  const auto msg = refusal(with_profile(file, "mvip_shm_only"));
+  EXPECT_MENTIONS(msg, file);
+  EXPECT_MENTIONS(msg, "no whitelisted UDPv4 transport");
+}
+
+TEST(FastConfinement, SharedMemoryDoesNotExcuseAnUnwhitelistedUdp) {
+  const auto file = write_profile_file("shm_open_udp", transports_xml("mvip_shm_open_udp", {kShm, "<type>UDPv4</type>"}));
+  EXPECT_MENTIONS(refusal(with_profile(file, "mvip_shm_open_udp")), "empty interfaceWhiteList");
+}
+
+TEST(FastConfinement, MulticastLocatorsAreRefused) {
+  const auto meta = write_profile_file(
+      "meta_multicast", transports_xml("mvip_meta_multicast", {kConfinedUdp},
+                                       "<builtin><metatrafficMulticastLocatorList>" + locator("239.255.0.1") +
+                                           "</metatrafficMulticastLocatorList></builtin>"));
+  EXPECT_MENTIONS(refusal(with_profile(meta, "mvip_meta_multicast")), "multicast locator list");
+  const auto user = write_profile_file(
+      "user_multicast", transports_xml("mvip_user_multicast", {kShm, kConfinedUdp},
+                                       "<defaultMulticastLocatorList>" + locator("239.255.0.2") +
+                                           "</defaultMulticastLocatorList>"));
+  EXPECT_MENTIONS(refusal(with_profile(user, "mvip_user_multicast")), "multicast locator list");
+}
+
+TEST(FastConfinement, UnicastLocatorOutsideTheWhitelistIsRefused) {
+  const auto file = write_profile_file(
+      "foreign_locator", transports_xml("mvip_foreign_locator", {kShm, kConfinedUdp},
+                                        "<defaultUnicastLocatorList>" + locator("192.0.2.7") +
+                                            "</defaultUnicastLocatorList>"));
+  const auto msg = refusal(with_profile(file, "mvip_foreign_locator"));
+  EXPECT_MENTIONS(msg, "192.0.2.7");
+  EXPECT_MENTIONS(msg, "not a whitelisted UDPv4 address");
+}
+
+TEST(FastConfinement, DataSharingSettingIsReadFromTheEnvironment) {
+  ::setenv("MVIP_FASTDDS_DATA_SHARING", "off", 1);
+  EXPECT_FALSE(fast_config("ds").fastdds_data_sharing);
+  ::setenv("MVIP_FASTDDS_DATA_SHARING", "on", 1);
+  EXPECT_THROW(fast_config("ds"), BusError);
+  ::unsetenv("MVIP_FASTDDS_DATA_SHARING");
+  EXPECT_TRUE(fast_config("ds").fastdds_data_sharing);
+}
+
 // ---- what the process really binds
 
 std::set<std::string> own_socket_inodes() {
@@ -146,9 +231,9 @@ std::vector<std::string> own_udp_addresses(const std::string& table, const std::
   return addresses;
 }
 
-TEST(FastConfinement, ParticipantAndEndpointsBindOnlyLoopback) {
-  auto pub = create_participant(fast_config("sockets_pub"));
-  auto sub = create_participant(fast_config("sockets_sub"));
+void expect_only_loopback_sockets(const ParticipantConfig& pub_config, const ParticipantConfig& sub_config) {
+  auto pub = create_participant(pub_config);
+  auto sub = create_participant(sub_config);
   auto reader = sub->create_reader(topics::kPlatformTelemetry);
   auto writer = pub->create_writer(topics::kPlatformTelemetry);
   ASSERT_TRUE(writer->wait_for_readers(1, 5000ms));
@@ -162,6 +247,15 @@ TEST(FastConfinement, ParticipantAndEndpointsBindOnlyLoopback) {
     const bool loopback = a == "00000000000000000000000001000000" || a == "0000000000000000FFFF00000100007F";
     EXPECT_TRUE(loopback) << "UDPv6 socket bound to " << a << ", not loopback";
   }
+}
+
+TEST(FastConfinement, ParticipantAndEndpointsBindOnlyLoopback) {
+  expect_only_loopback_sockets(fast_config("sockets_pub"), fast_config("sockets_sub"));
+}
+
+TEST(FastConfinement, ShippedSharedMemoryProfileBindsOnlyLoopback) {
+  const std::string file = MVIP_DDS_CONFIG_DIR "/fastdds-loopback-shm.xml";
+  expect_only_loopback_sockets(with_profile(file, "mvip_participant"), with_profile(file, "mvip_participant"));
 }
 
 }  // namespace

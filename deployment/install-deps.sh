@@ -9,12 +9,15 @@ PACKAGES=(
   # DDS stacks and their IDL generators
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
+  # iceoryx's RouDi daemon (iox-roudi): Cyclone DDS shared memory, started by
+  # mvip-launch for a partition with shared_memory: true (Debian's libddsc links iceoryx)
+  iceoryx
   # maths, config, CLI, logging, JSON, archive
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libsqlite3-dev sqlite3
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
-  # verification plots, namespace tests, network checks
+  # verification and loop-benchmark plots (PNG), namespace tests, network checks
   gnuplot-nox iproute2 procps tmux tcpdump
 )
 

@@ -24,7 +24,13 @@ std::vector<std::string> peer_addresses(const Descriptor& d) {
   return out;
 }
 
-std::string fastdds_profile_xml(const Computer& self, const std::vector<std::string>& peers) {
+std::string fastdds_profile_xml(const Computer& self, const std::vector<std::string>& peers, bool shared_memory) {
+  const std::string shm_descriptor =
+      shared_memory ? "      <transport_descriptor><transport_id>mvip_shm</transport_id><type>SHM</type></transport_descriptor>\n"
+                    : "";
+  const std::string shm_id = shared_memory ? "<transport_id>mvip_shm</transport_id>" : "";
+  const std::string default_locators =
+      shared_memory ? "" : "        <defaultUnicastLocatorList>" + udp_locator(self.address) + "</defaultUnicastLocatorList>\n";
   std::string initial_peers;
   for (const auto& p : peers) initial_peers += "          " + udp_locator(p) + "\n";
   return "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
@@ -32,7 +38,7 @@ std::string fastdds_profile_xml(const Computer& self, const std::vector<std::str
          self.address + " only -->\n"
          "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">\n"
          "  <profiles>\n"
-         "    <transport_descriptors>\n"
+         "    <transport_descriptors>\n" + shm_descriptor +
          "      <transport_descriptor>\n"
          "        <transport_id>mvip_udp_confined</transport_id>\n"
          "        <type>UDPv4</type>\n"
@@ -43,19 +49,18 @@ std::string fastdds_profile_xml(const Computer& self, const std::vector<std::str
          "    <participant profile_name=\"mvip_participant\">\n"
          "      <rtps>\n"
          "        <useBuiltinTransports>false</useBuiltinTransports>\n"
-         "        <userTransports><transport_id>mvip_udp_confined</transport_id></userTransports>\n"
+         "        <userTransports>" + shm_id + "<transport_id>mvip_udp_confined</transport_id></userTransports>\n"
          "        <builtin>\n"
          "          <metatrafficUnicastLocatorList>" + udp_locator(self.address) + "</metatrafficUnicastLocatorList>\n"
          "          <initialPeersList>\n" + initial_peers + "          </initialPeersList>\n"
-         "        </builtin>\n"
-         "        <defaultUnicastLocatorList>" + udp_locator(self.address) + "</defaultUnicastLocatorList>\n"
+         "        </builtin>\n" + default_locators +
          "      </rtps>\n"
          "    </participant>\n"
          "  </profiles>\n"
          "</dds>\n";
 }
 
-std::string cyclone_config_xml(const Computer& self, const std::vector<std::string>& peers) {
+std::string cyclone_config_xml(const Computer& self, const std::vector<std::string>& peers, bool shared_memory) {
   std::string peer_list;
   for (const auto& p : peers) peer_list += "        <Peer address=\"" + p + "\" />\n";
   return "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
@@ -72,7 +77,8 @@ std::string cyclone_config_xml(const Computer& self, const std::vector<std::stri
          "      <MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>\n"
          "      <Peers>\n" + peer_list + "      </Peers>\n"
          "    </Discovery>\n"
-         "    <Internal><GenerateKeyhash>true</GenerateKeyhash></Internal>\n"
+         "    <Internal><GenerateKeyhash>true</GenerateKeyhash></Internal>\n" +
+         (shared_memory ? "    <SharedMemory><Enable>true</Enable><LogLevel>warn</LogLevel></SharedMemory>\n" : "") +
          "  </Domain>\n"
          "</CycloneDDS>\n";
 }

@@ -31,7 +31,8 @@ Computer read_computer(const Fields& f) {
 }
 
 Partition read_partition(const Fields& f) {
-  f.only({"name", "computer", "cpus", "priority", "memory_limit_mb", "dds", "domain", "dds_partitions"});
+  f.only({"name", "computer", "cpus", "priority", "memory_limit_mb", "dds", "domain", "dds_partitions",
+          "shared_memory"});
   Partition p;
   p.name = f.text("name");
   p.computer = f.text("computer");
@@ -48,6 +49,7 @@ Partition read_partition(const Fields& f) {
   if (p.dds != "fast" && p.dds != "cyclone") f.fail("dds", "'" + p.dds + "' is not a DDS stack (fast or cyclone)");
   p.domain = static_cast<std::uint32_t>(f.integer("domain", 0, 232, 0));
   p.dds_partitions = f.texts("dds_partitions");
+  p.shared_memory = f.boolean("shared_memory", false);
   return p;
 }
 

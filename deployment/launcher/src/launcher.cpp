@@ -21,16 +21,32 @@ namespace {
 
 void say(const std::string& line) { std::cout << "[launcher] " << line << std::endl; }
 
+// A daemon is ready when it (re)creates its ready path: a file left by an
+// earlier instance does not count.
+void wait_until_ready(const ProcessPlan& p, runtime::ChildProcess& child,
+                      std::filesystem::file_time_type started) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  std::error_code ec;
+  while (std::chrono::steady_clock::now() < deadline && child.running()) {
+    if (std::filesystem::exists(p.ready_path, ec) && std::filesystem::last_write_time(p.ready_path, ec) >= started) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  say(p.name + ": " + p.ready_path + " did not appear within 5 s; starting the next processes anyway");
+}
+
 class ChildHandle : public SupervisedProcess {
  public:
-  explicit ChildHandle(const ProcessPlan& p) : child_(runtime::ChildSpec{p.argv, p.env, p.log_path}) {
+  explicit ChildHandle(const ProcessPlan& p)
+      : started_(std::filesystem::file_time_type::clock::now()), child_(runtime::ChildSpec{p.argv, p.env, p.log_path}) {
     for (const auto& problem : apply_process_limits(child_.pid(), p)) say(problem);
+    if (!p.ready_path.empty()) wait_until_ready(p, child_, started_ - std::chrono::seconds(1));
   }
   int pid() const override { return child_.pid(); }
   std::optional<int> exit_status() override { return child_.exit_status(); }
   int stop(std::chrono::milliseconds grace) override { return child_.stop(grace); }
 
  private:
+  std::filesystem::file_time_type started_;
   runtime::ChildProcess child_;
 };
 

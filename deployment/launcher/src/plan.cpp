@@ -20,15 +20,20 @@ void append_parameters(std::vector<std::string>& argv, const ComponentInstance& 
   }
 }
 
-// The DDS configuration a process on `computer` must use: the shipped
-// loopback files, or the files this plan writes for a networked computer.
-std::vector<std::pair<std::string, std::string>> dds_environment(const Computer& computer, const PlanOptions& o) {
+// The DDS configuration a process in `partition` on `computer` must use:
+// the shipped loopback files, or the files this plan writes for a networked
+// computer; the shared-memory variant for the partition's own stack when it
+// asks for shared memory (the other stack's file stays the plain one, so
+// nothing needs a RouDi that was not started).
+std::vector<std::pair<std::string, std::string>> dds_environment(const Computer& computer, const Partition& partition,
+                                                                  const PlanOptions& o) {
+  const auto variant = [&](const char* stack) { return partition.shared_memory && partition.dds == stack ? "-shm" : ""; };
   if (computer.loopback()) {
-    return {{"MVIP_FASTDDS_PROFILE", o.loopback_dds_dir + "/fastdds-loopback.xml"},
-            {"CYCLONEDDS_URI", "file://" + o.loopback_dds_dir + "/cyclonedds-loopback.xml"}};
+    return {{"MVIP_FASTDDS_PROFILE", o.loopback_dds_dir + "/fastdds-loopback" + variant("fast") + ".xml"},
+            {"CYCLONEDDS_URI", "file://" + o.loopback_dds_dir + "/cyclonedds-loopback" + variant("cyclone") + ".xml"}};
   }
-  return {{"MVIP_FASTDDS_PROFILE", o.run_dir + "/" + computer.name + "-fastdds.xml"},
-          {"CYCLONEDDS_URI", "file://" + o.run_dir + "/" + computer.name + "-cyclonedds.xml"}};
+  return {{"MVIP_FASTDDS_PROFILE", o.run_dir + "/" + computer.name + "-fastdds" + variant("fast") + ".xml"},
+          {"CYCLONEDDS_URI", "file://" + o.run_dir + "/" + computer.name + "-cyclonedds" + variant("cyclone") + ".xml"}};
 }
 
 std::string read_text(const std::string& path) {
@@ -43,15 +48,45 @@ std::string read_text(const std::string& path) {
 // callback inside the writer's call, and nodes that publish while holding
 // their own lock then deadlock each other (control <-> allocation, seen in
 // mvip-host). With it off, local samples take the asynchronous path.
-void use_colocation_profile(ProcessPlan& p, const Computer& computer, const std::vector<std::string>& peers,
-                            const PlanOptions& o, LaunchPlan& plan) {
-  const std::string base_xml = computer.loopback() ? read_text(o.loopback_dds_dir + "/fastdds-loopback.xml")
-                                                   : fastdds_profile_xml(computer, peers);
+void use_colocation_profile(ProcessPlan& p, const Computer& computer, const Partition& partition,
+                            const std::vector<std::string>& peers, const PlanOptions& o, LaunchPlan& plan) {
+  const bool shm = partition.shared_memory && partition.dds == "fast";
+  const std::string base_xml =
+      computer.loopback() ? read_text(o.loopback_dds_dir + (shm ? "/fastdds-loopback-shm.xml" : "/fastdds-loopback.xml"))
+                          : fastdds_profile_xml(computer, peers, shm);
   const std::string path = o.run_dir + "/" + p.name + "-fastdds-colocated.xml";
   plan.files.push_back({path, without_intraprocess_delivery(base_xml)});
   for (auto& [k, v] : p.env) {
     if (k == "MVIP_FASTDDS_PROFILE") v = path;
   }
+}
+
+// One iceoryx RouDi per host serves every Cyclone process there. RouDi
+// aborts (an assertion) when a client it is stopping has already gone, so it
+// is restarted on every failure, quickly, with a generous limit; it is
+// stopped last because it starts first.
+ProcessPlan roudi_plan(const std::string& computer, const PlanOptions& o) {
+  ProcessPlan p;
+  p.name = "iox-roudi";
+  p.computer = computer;
+  p.argv = {o.roudi_executable};
+  p.restart = RestartPolicy{RestartPolicy::Kind::kOnFailure, 100, 200};
+  p.log_path = o.run_dir + "/iox-roudi.log";
+  p.daemon = true;
+  p.ready_path = "/tmp/roudi";  // iceoryx 2.0's RouDi socket
+  return p;
+}
+
+bool wants_roudi(const Descriptor& d, const ProcessSpec& spec) {
+  const Partition& partition = d.partition(spec.partition);
+  return partition.shared_memory && partition.dds == "cyclone";
+}
+
+bool computer_wants_shared_memory(const Descriptor& d, const Computer& c) {
+  for (const auto& p : d.partitions) {
+    if (p.computer == c.name && p.shared_memory) return true;
+  }
+  return false;
 }
 
 ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const PlanOptions& o) {
@@ -72,7 +107,7 @@ ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const Pla
     if (hosted) p.argv.push_back(c.component);
     append_parameters(p.argv, c);
   }
-  p.env = dds_environment(computer, o);
+  p.env = dds_environment(computer, partition, o);
   // Only the bus reads this; see docs/deployment.md "DDS partitions".
   if (!partition.dds_partitions.empty()) {
     std::string joined;
@@ -97,12 +132,22 @@ LaunchPlan build_plan(const Descriptor& d, const PlanOptions& o) {
     if (c.loopback() || (o.computer && *o.computer != c.name)) continue;
     plan.files.push_back({o.run_dir + "/" + c.name + "-fastdds.xml", fastdds_profile_xml(c, peers)});
     plan.files.push_back({o.run_dir + "/" + c.name + "-cyclonedds.xml", cyclone_config_xml(c, peers)});
+    if (computer_wants_shared_memory(d, c)) {
+      plan.files.push_back({o.run_dir + "/" + c.name + "-fastdds-shm.xml", fastdds_profile_xml(c, peers, true)});
+      plan.files.push_back({o.run_dir + "/" + c.name + "-cyclonedds-shm.xml", cyclone_config_xml(c, peers, true)});
+    }
   }
+  bool roudi = false;
   for (const auto& spec : d.processes) {
-    if (o.computer && d.computer(d.partition(spec.partition).computer).name != *o.computer) continue;
+    const Partition& partition = d.partition(spec.partition);
+    if (o.computer && d.computer(partition.computer).name != *o.computer) continue;
     plan.processes.push_back(plan_process(d, spec, o));
-    const auto& computer = d.computer(d.partition(spec.partition).computer);
-    if (spec.components.size() > 1) use_colocation_profile(plan.processes.back(), computer, peers, o, plan);
+    const auto& computer = d.computer(partition.computer);
+    if (spec.components.size() > 1) use_colocation_profile(plan.processes.back(), computer, partition, peers, o, plan);
+    if (wants_roudi(d, spec) && !roudi) {
+      roudi = true;
+      plan.processes.insert(plan.processes.begin(), roudi_plan(computer.name, o));
+    }
   }
   if (plan.processes.empty() && !o.dds_config_only) {
     throw DescriptorError(d.source + ": computer '" + o.computer.value_or("") + "' hosts no process");
@@ -130,6 +175,7 @@ std::string describe(const LaunchPlan& plan) {
       s << " (max " << p.restart.max_restarts << ", backoff " << p.restart.backoff_ms << " ms)";
     }
     s << "\n  log " << p.log_path << "\n";
+    if (!p.ready_path.empty()) s << "  ready when " << p.ready_path << " appears\n";
   }
   return s.str();
 }

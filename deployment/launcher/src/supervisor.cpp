@@ -106,9 +106,12 @@ const ProcessStatus& Supervisor::status(const std::string& name) const {
   throw std::invalid_argument("no process '" + name + "' in this launch");
 }
 
+// A daemon serves the components: once they have all ended it has nothing
+// left to serve, and the launch ends (shutdown() then stops it last).
 bool Supervisor::anything_left() const {
-  for (const auto& s : status_) {
-    if (s.state == ProcessState::kRunning || s.state == ProcessState::kBackingOff) return true;
+  for (std::size_t i = 0; i < status_.size(); ++i) {
+    const auto& s = status_[i];
+    if (!plans_[i].daemon && (s.state == ProcessState::kRunning || s.state == ProcessState::kBackingOff)) return true;
   }
   return false;
 }

@@ -76,6 +76,14 @@ TEST(Descriptor, ErrorsNameLineAndKey) {
   EXPECT_NE(error_of("a: [").find("d.yaml:"), std::string::npos);
 }
 
+TEST(Descriptor, SharedMemoryIsABooleanOffByDefault) {
+  EXPECT_FALSE(parse_descriptor(kGood, "d.yaml").partition("flight").shared_memory);
+  EXPECT_TRUE(parse_descriptor(with("domain: 7,", "domain: 7, shared_memory: true,"), "d.yaml").partition("flight").shared_memory);
+  EXPECT_NE(error_of(with("domain: 7,", "domain: 7, shared_memory: iceoryx,")).find("d.yaml:6: 'shared_memory'"),
+            std::string::npos)
+      << error_of(with("domain: 7,", "domain: 7, shared_memory: iceoryx,"));
+}
+
 TEST(Descriptor, OneComponentTwiceOnADomainIsRefused) {
   const auto e = error_of(with("partition: ops, component: health", "partition: flight, component: sensing"));
   EXPECT_NE(e.find("component 'sensing' already runs in process 'loop' on domain 7"), std::string::npos) << e;

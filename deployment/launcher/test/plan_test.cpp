@@ -77,6 +77,73 @@ processes: [{name: health, partition: pa, component: health}]
   EXPECT_EQ(plan.files[1].path, "/run/ground-cyclonedds.xml");
 }
 
+Descriptor shared_memory_host(const std::string& loop_dds, const std::string& other_dds) {
+  return parse_descriptor("name: s\ncomputers: [{name: sim}]\npartitions:\n"
+                          "  - {name: loop, computer: sim, dds: " + loop_dds + ", shared_memory: true}\n"
+                          "  - {name: rest, computer: sim, dds: " + other_dds + "}\n"
+                          "processes:\n"
+                          "  - {name: health, partition: rest, component: health}\n"
+                          "  - {name: flight, partition: loop, components: [{component: sensing}, {component: control}]}\n"
+                          "  - {name: plant, partition: loop, component: plant}\n",
+                          "s.yaml");
+}
+
+std::string env_of(const ProcessPlan& p, const std::string& key) {
+  for (const auto& [k, v] : p.env) {
+    if (k == key) return v;
+  }
+  return "";
+}
+
+TEST(Plan, SharedMemoryOnCycloneStartsASupervisedRoudiFirst) {
+  const auto plan = build_plan(shared_memory_host("cyclone", "cyclone"), options(std::nullopt));
+  ASSERT_EQ(plan.processes.size(), 4u);
+  const auto& roudi = plan.processes[0];
+  EXPECT_EQ(roudi.name, "iox-roudi");
+  EXPECT_EQ(roudi.argv, std::vector<std::string>{"/usr/bin/iox-roudi"});
+  EXPECT_EQ(roudi.restart.kind, RestartPolicy::Kind::kOnFailure);  // it aborts when a client vanished
+  EXPECT_GE(roudi.restart.max_restarts, 10);
+  EXPECT_EQ(roudi.ready_path, "/tmp/roudi");
+  EXPECT_TRUE(roudi.daemon);
+  EXPECT_FALSE(plan.processes[1].daemon);
+  EXPECT_EQ(plan.processes[1].name, "health");
+  // only the partition that asked gets iceoryx; the other keeps plain UDP
+  EXPECT_EQ(env_of(plan.processes[1], "CYCLONEDDS_URI"), "file://" MVIP_DEPLOYMENT_DIR "/dds/cyclonedds-loopback.xml");
+  EXPECT_EQ(env_of(plan.processes[3], "CYCLONEDDS_URI"), "file://" MVIP_DEPLOYMENT_DIR "/dds/cyclonedds-loopback-shm.xml");
+  EXPECT_EQ(env_of(plan.processes[3], "MVIP_FASTDDS_PROFILE"), MVIP_DEPLOYMENT_DIR "/dds/fastdds-loopback.xml");
+  EXPECT_NE(describe(plan).find("ready when /tmp/roudi appears"), std::string::npos);
+}
+
+TEST(Plan, SharedMemoryOnFastUsesTheShmProfileAndNoRoudi) {
+  const auto plan = build_plan(shared_memory_host("fast", "cyclone"), options(std::nullopt));
+  ASSERT_EQ(plan.processes.size(), 3u);
+  for (const auto& p : plan.processes) EXPECT_NE(p.name, "iox-roudi");
+  EXPECT_EQ(env_of(plan.processes[2], "MVIP_FASTDDS_PROFILE"), MVIP_DEPLOYMENT_DIR "/dds/fastdds-loopback-shm.xml");
+  EXPECT_EQ(env_of(plan.processes[2], "CYCLONEDDS_URI"), "file://" MVIP_DEPLOYMENT_DIR "/dds/cyclonedds-loopback.xml");
+  // the co-located process: the SHM profile without intra-process delivery
+  ASSERT_EQ(plan.files.size(), 1u);
+  EXPECT_NE(plan.files[0].content.find("<type>SHM</type>"), std::string::npos);
+  EXPECT_NE(plan.files[0].content.find("<intraprocess_delivery>OFF"), std::string::npos);
+}
+
+TEST(Plan, NetworkedComputerWithSharedMemoryGetsShmVariantsNextToUdp) {
+  auto d = parse_descriptor(R"(name: n
+computers: [{name: a, interface: veth-a, address: 10.9.0.1}]
+partitions: [{name: pa, computer: a, dds: cyclone, shared_memory: true}]
+processes: [{name: health, partition: pa, component: health}]
+)", "n.yaml");
+  const auto plan = build_plan(d, options("a"));
+  ASSERT_EQ(plan.files.size(), 4u);
+  EXPECT_EQ(plan.files[2].path, "/run/a-fastdds-shm.xml");
+  EXPECT_NE(plan.files[2].content.find("<type>SHM</type>"), std::string::npos);
+  EXPECT_NE(plan.files[2].content.find("<interfaceWhiteList><address>10.9.0.1</address>"), std::string::npos);
+  EXPECT_EQ(plan.files[3].path, "/run/a-cyclonedds-shm.xml");
+  EXPECT_NE(plan.files[3].content.find("<SharedMemory><Enable>true</Enable>"), std::string::npos);
+  EXPECT_NE(plan.files[3].content.find("<NetworkInterface address=\"10.9.0.1\""), std::string::npos);
+  EXPECT_EQ(plan.files[1].content.find("SharedMemory"), std::string::npos);  // the plain file stays plain
+  EXPECT_EQ(env_of(plan.processes[1], "CYCLONEDDS_URI"), "file:///run/a-cyclonedds-shm.xml");
+}
+
 TEST(Plan, UnknownComputerIsRefused) {
   EXPECT_THROW(build_plan(two_computers(), options("c")), DescriptorError);
 }

@@ -19,11 +19,16 @@ struct FakeProcess : SupervisedProcess {
 };
 
 struct Harness {
-  explicit Harness(RestartPolicy policy) {
-    ProcessPlan a{"a"}, b{"b"};
+  // `daemon`: a RouDi-like "d" started before a and b.
+  explicit Harness(RestartPolicy policy, bool daemon = false) {
+    ProcessPlan d{"d"}, a{"a"}, b{"b"};
     a.restart = b.restart = policy;
+    d.restart = RestartPolicy{RestartPolicy::Kind::kOnFailure, 100, 0};
+    d.daemon = true;
+    std::vector<ProcessPlan> plans{a, b};
+    if (daemon) plans.insert(plans.begin(), d);
     supervisor = std::make_unique<Supervisor>(
-        std::vector<ProcessPlan>{a, b},
+        plans,
         [this](const ProcessPlan& p) {
           starts.push_back(p.name);
           exits[p.name].reset();
@@ -56,6 +61,24 @@ TEST(Supervisor, RestartsAFailedProcessAfterTheBackoffAndCountsIt) {
   EXPECT_EQ(h.supervisor->status("a").restarts, 1);
   EXPECT_EQ(h.supervisor->status("a").state, ProcessState::kRunning);
   EXPECT_EQ(h.supervisor->status("b").restarts, 0);
+}
+
+// RouDi aborts when a client it stops is already gone: it comes back, and
+// the launch ends when the components have, not when the daemon does.
+TEST(Supervisor, ADaemonIsRestartedAndDoesNotKeepTheLaunchAlive) {
+  Harness h(RestartPolicy{}, true);
+  ASSERT_EQ(h.starts.front(), "d");
+  h.exits["d"] = 134;  // SIGABRT
+  h.supervisor->poll();
+  h.supervisor->poll();
+  EXPECT_EQ(h.supervisor->status("d").state, ProcessState::kRunning);
+  EXPECT_EQ(h.supervisor->status("d").restarts, 1);
+  EXPECT_TRUE(h.supervisor->anything_left());
+  h.exits["a"] = 0;
+  h.exits["b"] = 0;
+  h.supervisor->poll();
+  EXPECT_EQ(h.supervisor->status("d").state, ProcessState::kRunning);
+  EXPECT_FALSE(h.supervisor->anything_left());  // only the daemon is left
 }
 
 TEST(Supervisor, GivesUpAtTheLimit) {

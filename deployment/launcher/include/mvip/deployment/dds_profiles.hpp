@@ -12,10 +12,15 @@
 namespace mvip::deployment {
 
 // Fast DDS profile "mvip_participant": UDPv4 whitelisted to self.address,
-// builtin transports off, initial peers = `peers`.
-std::string fastdds_profile_xml(const Computer& self, const std::vector<std::string>& peers);
-// Cyclone: NetworkInterface address = self.address, AllowMulticast false, Peers = `peers`.
-std::string cyclone_config_xml(const Computer& self, const std::vector<std::string>& peers);
+// builtin transports off, initial peers = `peers`; with `shared_memory` the
+// SHM transport too (and no default locator list, so each transport
+// announces its own).
+std::string fastdds_profile_xml(const Computer& self, const std::vector<std::string>& peers,
+                                bool shared_memory = false);
+// Cyclone: NetworkInterface address = self.address, AllowMulticast false,
+// Peers = `peers`; with `shared_memory` SharedMemory (iceoryx) enabled too.
+std::string cyclone_config_xml(const Computer& self, const std::vector<std::string>& peers,
+                               bool shared_memory = false);
 
 // `fastdds_xml` with <library_settings> intraprocess_delivery OFF (co-located nodes).
 std::string without_intraprocess_delivery(const std::string& fastdds_xml);

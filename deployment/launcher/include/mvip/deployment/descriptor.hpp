@@ -35,6 +35,10 @@ struct Partition {
   std::string dds = "fast";                  // fast | cyclone
   std::uint32_t domain = 0;
   std::vector<std::string> dds_partitions;
+  // Same-host delivery through shared memory next to UDP (docs/deployment.md):
+  // Fast DDS's SHM transport; Cyclone DDS's iceoryx, for which the launcher
+  // starts and supervises the iceoryx RouDi daemon on the computer.
+  bool shared_memory = false;
 };
 
 struct RestartPolicy {

@@ -26,6 +26,12 @@ struct ProcessPlan {
   std::optional<std::uint64_t> memory_limit_mb;
   RestartPolicy restart;
   std::string log_path;
+  // A daemon the components need (iceoryx RouDi): started first, stopped
+  // last, and the launch ends when only daemons are left.
+  bool daemon = false;
+  // The launcher waits up to a few seconds for this path to appear before
+  // starting the next process (empty: no wait).
+  std::string ready_path;
 };
 
 struct ConfigFile {
@@ -47,10 +53,14 @@ struct PlanOptions {
   // "mvip-sensing" -> its path; throws when missing.
   std::function<std::string(const std::string&)> locate;
   bool dds_config_only = false;  // a computer that hosts no process (a ground station) is no error
+  std::string roudi_executable = "/usr/bin/iox-roudi";  // Debian package iceoryx
 };
 
 // Throws DescriptorError for an unknown computer, or one that hosts nothing
-// (unless dds_config_only).
+// (unless dds_config_only). A computer with a Cyclone DDS partition that asks
+// for shared_memory gets the iceoryx RouDi daemon as its first process,
+// restarted whenever it fails (it aborts when a client it stops has already
+// gone).
 LaunchPlan build_plan(const Descriptor& descriptor, const PlanOptions& options);
 
 // Human-readable plan, one block per process (`mvip-launch --dry-run`).

@@ -53,7 +53,7 @@ class Supervisor {
 
   const std::vector<ProcessStatus>& status() const { return status_; }
   const ProcessStatus& status(const std::string& name) const;  // throws std::invalid_argument
-  bool anything_left() const;  // running or due for a restart
+  bool anything_left() const;  // a component (not a daemon) running or due for a restart
 
  private:
   void launch(std::size_t i);

@@ -2,9 +2,16 @@
 # Runs the Google Benchmark targets and prints the median of 5 repetitions
 # of every benchmark (the figures docs/performance.md reports).
 #   deployment/run-benchmarks.sh BUILD_DIR [extra google-benchmark flags]
+#   deployment/run-benchmarks.sh BUILD_DIR loop [run-benchmark.sh options]
+#     the loop benchmark instead (tests/latency/run-benchmark.sh): regenerates
+#     the loop table and plots of docs/performance.md
 set -euo pipefail
-BUILD="${1:?usage: run-benchmarks.sh BUILD_DIR [flags]}"
+BUILD="${1:?usage: run-benchmarks.sh BUILD_DIR [flags] | BUILD_DIR loop [options]}"
 shift
+if [ "${1:-}" = loop ]; then
+  shift
+  exec bash "$(dirname "${BASH_SOURCE[0]}")/../tests/latency/run-benchmark.sh" --build "$BUILD" "$@"
+fi
 status=0
 for bench in "$BUILD"/components/*/mvip_*_bench; do
   [ -x "$bench" ] || continue

@@ -6,7 +6,8 @@
 #                        each bare link in its own library because both generators
 #                        name their header coil_currents.h
 add_library(mvip_latency_stats STATIC
-  src/latency_samples.cpp src/loop_matcher.cpp src/pingpong.cpp src/latency_report.cpp)
+  src/latency_samples.cpp src/loop_matcher.cpp src/pingpong.cpp src/latency_report.cpp src/process_cpu.cpp
+  src/bench_table.cpp)
 target_include_directories(mvip_latency_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mvip_latency_stats PUBLIC mvip_runtime nlohmann_json::nlohmann_json)
 
@@ -43,4 +44,9 @@ if(MVIP_BUILD_TESTS)
             ${EXPECT_FAILURE} "refusing to start" $<TARGET_FILE:mvip-latency> pingpong --dds cyclone --layer bare --duration 1 --domain 16)
   set_tests_properties(latency_bare_fast_refuses_missing_profile latency_bare_cyclone_refuses_multicast_config
     PROPERTIES LABELS interop TIMEOUT 30)
+  # The loop benchmark (run-benchmark.sh) end to end at a few seconds per
+  # configuration: checks only that the table is complete and well formed.
+  # Serial: it runs whole loops (and RouDi) and measures CPU.
+  add_test(NAME latency_bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-bench-smoke.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(latency_bench_smoke PROPERTIES LABELS bench-smoke TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

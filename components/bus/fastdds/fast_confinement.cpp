@@ -135,4 +135,5 @@ namespace mvip::bus::detail {
 eprosima::fastdds::dds::DomainParticipantQos confined_fastdds_participant_qos(const ParticipantConfig& config) {
   return fast::confined_participant_qos(config);
 }
+bool fastdds_data_sharing() { return fast::data_sharing_from_environment(); }
 }  // namespace mvip::bus::detail

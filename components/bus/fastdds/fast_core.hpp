@@ -26,11 +26,14 @@ namespace dds = eprosima::fastdds::dds;
 // ConfinementError naming the file and the problem otherwise.
 dds::DomainParticipantQos confined_participant_qos(const ParticipantConfig& config);
 
+// Data-sharing delivery AUTO (true, the default) or OFF, from
+// MVIP_FASTDDS_DATA_SHARING (auto | off); throws BusError on another value.
+bool data_sharing_from_environment();
+
 // The single QosSpec -> Fast DDS translation, for writers and readers alike
-// (instantiated for DataWriterQos and DataReaderQos in fast_participant.cpp);
-// `config` says whether data-sharing delivery may be used.
+// (instantiated for DataWriterQos and DataReaderQos in fast_participant.cpp).
 template <class EndpointQos>
-void apply_qos(const QosSpec& spec, const ParticipantConfig& config, EndpointQos& qos);
+void apply_qos(const QosSpec& spec, bool data_sharing, EndpointQos& qos);
 
 struct FastCore {
   FastCore(const ParticipantConfig& config, const dds::DomainParticipantQos& qos);
@@ -44,6 +47,7 @@ struct FastCore {
   dds::Topic* topic(const TopicSpec& spec, dds::TypeSupport type);
 
   ParticipantConfig config;
+  bool data_sharing = data_sharing_from_environment();
   dds::DomainParticipant* participant = nullptr;
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;

@@ -28,7 +28,7 @@ class FastWriter final : public Writer<Domain> {
   FastWriter(std::shared_ptr<FastCore> core, const TopicSpec& spec) : core_(std::move(core)), name_(endpoint_name(spec)) {
     dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new PubSub()));
     dds::DataWriterQos qos;  // not the publisher's default: no XML default profile leaks in
-    apply_qos(qos_for(spec.profile), core_->config, qos);
+    apply_qos(qos_for(spec.profile), core_->data_sharing, qos);
     std::lock_guard lock(core_->mutex);
     writer_ = core_->publisher->create_datawriter(topic, qos);
     if (writer_ == nullptr) throw BusError(name_ + ": Fast DDS refused to create the writer");
@@ -82,7 +82,7 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
   FastReader(std::shared_ptr<FastCore> core, const TopicSpec& spec) : core_(std::move(core)), name_(endpoint_name(spec)) {
     dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new PubSub()));
     dds::DataReaderQos qos;  // not the subscriber's default (see FastWriter)
-    apply_qos(qos_for(spec.profile), core_->config, qos);
+    apply_qos(qos_for(spec.profile), core_->data_sharing, qos);
     std::lock_guard lock(core_->mutex);
     reader_ = core_->subscriber->create_datareader(topic, qos, this, dds::StatusMask::data_available());
     if (reader_ == nullptr) throw BusError(name_ + ": Fast DDS refused to create the reader");

@@ -4,6 +4,7 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
+#include <cstdlib>
 #include <string>
 
 #include "fast_core.hpp"
@@ -29,7 +30,7 @@ void set_partitions(const ParticipantConfig& config, EntityQos& qos) {
 }  // namespace
 
 template <class EndpointQos>
-void apply_qos(const QosSpec& spec, const ParticipantConfig& config, EndpointQos& qos) {
+void apply_qos(const QosSpec& spec, bool data_sharing, EndpointQos& qos) {
   qos.reliability().kind = spec.reliability == Reliability::kReliable ? dds::RELIABLE_RELIABILITY_QOS
                                                                        : dds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind = spec.durability == Durability::kTransientLocal ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
@@ -53,14 +54,22 @@ void apply_qos(const QosSpec& spec, const ParticipantConfig& config, EndpointQos
   // AUTO falls back to the transport for keyed or unbounded types (ON would
   // refuse keyed types); OFF sends every sample through the transports of
   // the profile (docs/performance.md measures both).
-  if (config.fastdds_data_sharing) {
+  if (data_sharing) {
     qos.data_sharing().automatic();
   } else {
     qos.data_sharing().off();
   }
 }
-template void apply_qos(const QosSpec&, const ParticipantConfig&, dds::DataWriterQos&);
-template void apply_qos(const QosSpec&, const ParticipantConfig&, dds::DataReaderQos&);
+template void apply_qos(const QosSpec&, bool, dds::DataWriterQos&);
+template void apply_qos(const QosSpec&, bool, dds::DataReaderQos&);
+
+bool data_sharing_from_environment() {
+  const char* v = std::getenv("MVIP_FASTDDS_DATA_SHARING");
+  const std::string value = v == nullptr ? "" : v;
+  if (value.empty() || value == "auto") return true;
+  if (value == "off") return false;
+  throw BusError("MVIP_FASTDDS_DATA_SHARING='" + value + "': valid values are auto, off");
+}
 
 FastCore::FastCore(const ParticipantConfig& c, const dds::DomainParticipantQos& confined) : config(c) {
   dds::DomainParticipantQos qos = confined;

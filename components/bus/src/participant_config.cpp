@@ -29,12 +29,6 @@ std::uint32_t parse_domain(const std::string& text) {
   return value;
 }
 
-bool parse_data_sharing(const std::string& text) {
-  if (text == "auto") return true;
-  if (text == "off") return false;
-  throw BusError("MVIP_FASTDDS_DATA_SHARING='" + text + "': valid values are auto, off");
-}
-
 }  // namespace
 
 Stack parse_stack(std::string_view text) {
@@ -56,7 +50,6 @@ ParticipantConfig default_participant_config(std::string name, std::optional<std
   if (auto d = env("MVIP_DDS_DOMAIN")) c.domain_id = parse_domain(*d);
   c.fastdds_profile_file = env("MVIP_FASTDDS_PROFILE").value_or(MVIP_DDS_CONFIG_DIR "/fastdds-loopback.xml");
   c.fastdds_profile_name = env("MVIP_FASTDDS_PROFILE_NAME").value_or("mvip_participant");
-  if (auto d = env("MVIP_FASTDDS_DATA_SHARING")) c.fastdds_data_sharing = parse_data_sharing(*d);
   c.cyclone_uri = env("CYCLONEDDS_URI").value_or("file://" MVIP_DDS_CONFIG_DIR "/cyclonedds-loopback.xml");
   return c;
 }

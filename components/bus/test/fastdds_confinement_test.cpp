@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "bus_test_support.hpp"
+#include "mvip/bus/detail/confinement.hpp"
 
 namespace mvip::bus {
 namespace {
@@ -191,11 +192,17 @@ TEST(FastConfinement, UnicastLocatorOutsideTheWhitelistIsRefused) {
 
 TEST(FastConfinement, DataSharingSettingIsReadFromTheEnvironment) {
   ::setenv("MVIP_FASTDDS_DATA_SHARING", "off", 1);
-  EXPECT_FALSE(fast_config("ds").fastdds_data_sharing);
+  EXPECT_FALSE(detail::fastdds_data_sharing());
+  EXPECT_NE(create_participant(fast_config("ds_off")), nullptr);
   ::setenv("MVIP_FASTDDS_DATA_SHARING", "on", 1);
-  EXPECT_THROW(fast_config("ds"), BusError);
+  try {
+    create_participant(fast_config("ds_bad"));
+    FAIL() << "accepted MVIP_FASTDDS_DATA_SHARING=on";
+  } catch (const BusError& e) {
+    EXPECT_MENTIONS(std::string(e.what()), "valid values are auto, off");
+  }
   ::unsetenv("MVIP_FASTDDS_DATA_SHARING");
-  EXPECT_TRUE(fast_config("ds").fastdds_data_sharing);
+  EXPECT_TRUE(detail::fastdds_data_sharing());
 }
 
 // ---- what the process really binds

@@ -53,10 +53,13 @@ bus::ParticipantConfig tool_config(const ToolOptions& o, const std::string& name
 LoopReport measure_loop(const ToolOptions& o) {
   const auto config = tool_config(o, "latency");
   auto participant = bus::create_participant(config);
+  ProcessCpuMeter cpu;
+  for (const auto& w : o.watch) cpu.watch(w);  // throws on a malformed NAME=PID before any waiting
   LoopProbeConfig probe;
   probe.duration = seconds(o.duration_s);
-  const LoopResult r = run_loop_probe(*participant, probe);
-  return LoopReport{bus::to_string(config.stack), r.seconds, r.latency, r.counts};
+  probe.on_start = [&cpu] { cpu.start(); };
+  LoopResult r = run_loop_probe(*participant, probe);
+  return LoopReport{bus::to_string(config.stack), r.seconds, r.latency, r.counts, cpu.stop(r.seconds), std::move(r.sorted_ns)};
 }
 
 PingReport measure_pingpong(const ToolOptions& o, Layer layer) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "latency_report.hpp"
 #include "mvip/bus/participant_config.hpp"
@@ -16,6 +17,7 @@ struct ToolOptions {
   std::optional<std::uint32_t> domain;  // else MVIP_DDS_DOMAIN, else 0
   double duration_s = 10.0;
   std::size_t payload_bytes = kCoilCurrentsPayloadBytes;
+  std::vector<std::string> watch;  // NAME=PID of processes whose CPU the loop measurement reports
 };
 
 // Throws std::invalid_argument on a payload size other than the CoilCurrents one.

@@ -35,7 +35,9 @@ std::string format_summary(const std::string& label, const LatencySummary& s) {
 
 std::string format(const LoopReport& r) {
   const auto& c = r.counts;
-  return format_summary("loop " + r.stack + " sensor->currents", r.latency) + "\n" +
+  std::string cpu;
+  for (const auto& p : r.cpu) cpu += fmt::format("{}{} {:.1f} %", cpu.empty() ? "\n  CPU of one core: " : ", ", p.name, p.percent_of_one_core);
+  return format_summary("loop " + r.stack + " sensor->currents", r.latency) + cpu + "\n" +
          fmt::format("  {:.1f} s: {} frames, {} on time, {} late, {} unanswered -> deadline misses {} "
                      "(ratio {:.2e}); {} answers to unseen frames, {} duplicate frames, {} duplicate answers",
                      r.seconds, c.frames(), c.on_time, c.late, c.unanswered, c.misses(), c.miss_ratio(),
@@ -61,7 +63,9 @@ nlohmann::json to_json(const LatencySummary& s) {
 
 nlohmann::json to_json(const LoopReport& r) {
   const auto& c = r.counts;
-  return {{"stack", r.stack}, {"seconds", r.seconds}, {"latency", to_json(r.latency)},
+  nlohmann::json cpu = nlohmann::json::array();
+  for (const auto& p : r.cpu) cpu.push_back({{"name", p.name}, {"pid", p.pid}, {"percent", p.percent_of_one_core}});
+  return {{"kind", "loop"}, {"stack", r.stack}, {"seconds", r.seconds}, {"latency", to_json(r.latency)}, {"cpu", cpu},
           {"frames", c.frames()}, {"on_time", c.on_time}, {"late", c.late}, {"unanswered", c.unanswered},
           {"deadline_misses", c.misses()}, {"miss_ratio", c.miss_ratio()},
           {"answers_without_frame", c.answers_without_frame}, {"duplicate_frames", c.duplicate_frames},
@@ -69,7 +73,7 @@ nlohmann::json to_json(const LoopReport& r) {
 }
 
 nlohmann::json to_json(const PingReport& r) {
-  return {{"stack", r.stack}, {"layer", r.layer}, {"payload_bytes", r.payload_bytes},
+  return {{"kind", "ping"}, {"stack", r.stack}, {"layer", r.layer}, {"payload_bytes", r.payload_bytes},
           {"round_trip", to_json(r.round_trip)}, {"one_way", to_json(r.one_way())},
           {"sent", r.sent}, {"lost", r.lost}};
 }

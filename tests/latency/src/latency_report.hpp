@@ -8,6 +8,7 @@
 
 #include "loop_matcher.hpp"
 #include "pingpong.hpp"
+#include "process_cpu.hpp"
 
 namespace mvip::latency {
 
@@ -16,6 +17,8 @@ struct LoopReport {
   double seconds = 0.0;
   LatencySummary latency;
   LoopCounts counts;
+  std::vector<ProcessCpu> cpu;           // of the watched processes, over `seconds`
+  std::vector<std::uint64_t> sorted_ns;  // every latency (not printed; for the CDF)
 };
 
 struct PingReport {

@@ -16,6 +16,25 @@ std::uint64_t nearest_rank(const std::vector<std::uint64_t>& sorted, double q) {
   return sorted[rank - 1];
 }
 
+std::vector<std::uint64_t> LatencySamples::sorted() const {
+  std::vector<std::uint64_t> out = samples_;
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<CdfPoint> cdf(const std::vector<std::uint64_t>& sorted, std::size_t points) {
+  std::vector<CdfPoint> out;
+  const std::size_t n = sorted.size();
+  if (n == 0 || points == 0) return out;
+  const std::size_t step = std::max<std::size_t>(1, n / points);
+  const std::size_t tail = n - std::min(n, std::max<std::size_t>(1, n / 1000));
+  for (std::size_t i = 0; i < n; i = i < tail ? std::min(i + step, tail) : i + 1) {
+    out.push_back({sorted[i], static_cast<double>(i + 1) / static_cast<double>(n)});
+  }
+  if (out.back().fraction < 1.0) out.push_back({sorted.back(), 1.0});
+  return out;
+}
+
 LatencySummary LatencySamples::summarize() const {
   LatencySummary s;
   s.count = samples_.size();

@@ -22,6 +22,7 @@ class LatencySamples {
   void add(std::uint64_t ns) { samples_.push_back(ns); }
   std::size_t size() const { return samples_.size(); }
   LatencySummary summarize() const;
+  std::vector<std::uint64_t> sorted() const;
 
  private:
   std::vector<std::uint64_t> samples_;
@@ -29,5 +30,14 @@ class LatencySamples {
 
 // Nearest-rank percentile of sorted `v` (q in [0, 1]); 0 for an empty v.
 std::uint64_t nearest_rank(const std::vector<std::uint64_t>& sorted, double q);
+
+struct CdfPoint {
+  std::uint64_t ns = 0;
+  double fraction = 0.0;  // of samples <= ns
+};
+// At most about `points` points of the empirical CDF of `sorted` (evenly in
+// rank, plus every sample of the last 0.1 %, where the tail that matters
+// for a deadline is), always ending with the maximum.
+std::vector<CdfPoint> cdf(const std::vector<std::uint64_t>& sorted, std::size_t points);
 
 }  // namespace mvip::latency

@@ -93,6 +93,7 @@ LoopResult run_loop_probe(bus::Participant& participant, const LoopProbeConfig& 
                              " within " + std::to_string(c.first_answer_timeout.count()) +
                              " ms; are plant, sensing, control and allocation running?");
   }
+  if (c.on_start) c.on_start();
   probe.start();
   const std::uint64_t start = monotonic_ns();
   const std::uint64_t end = start + static_cast<std::uint64_t>(c.duration.count());
@@ -101,7 +102,7 @@ LoopResult run_loop_probe(bus::Participant& participant, const LoopProbeConfig& 
     probe.expire();
   }
   const LoopMatcher& m = probe.finish();
-  return LoopResult{m.latencies().summarize(), m.counts(), (monotonic_ns() - start) / 1e9};
+  return LoopResult{m.latencies().summarize(), m.counts(), (monotonic_ns() - start) / 1e9, m.latencies().sorted()};
 }
 
 }  // namespace mvip::latency

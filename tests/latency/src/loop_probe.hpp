@@ -3,6 +3,8 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
+#include <vector>
 
 #include "loop_matcher.hpp"
 #include "mvip/bus/participant.hpp"
@@ -13,12 +15,14 @@ struct LoopProbeConfig {
   std::chrono::nanoseconds duration{std::chrono::seconds(10)};
   std::chrono::milliseconds first_answer_timeout{20'000};  // the chain must be running by then
   LoopMatcherConfig matcher;
+  std::function<void()> on_start;  // called as measuring starts (the CPU meter's start)
 };
 
 struct LoopResult {
   LatencySummary latency;
   LoopCounts counts;
   double seconds = 0.0;  // measured span
+  std::vector<std::uint64_t> sorted_ns;  // every latency, for the CDF
 };
 
 // Throws std::runtime_error when no CoilCurrents arrive within first_answer_timeout.

@@ -29,6 +29,8 @@ eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds ns) {
   return {static_cast<std::int32_t>(ns.count() / 1'000'000'000), static_cast<std::uint32_t>(ns.count() % 1'000'000'000)};
 }
 
+// Data sharing as the seam sets it (MVIP_FASTDDS_DATA_SHARING), so that
+// bare and seam differ only by our layer.
 template <class EndpointQos>
 void apply_control_loop_qos(EndpointQos& qos) {
   const bus::QosSpec spec = bus::qos_for(bus::QosProfile::kControlLoop);
@@ -38,6 +40,11 @@ void apply_control_loop_qos(EndpointQos& qos) {
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = spec.depth;
   qos.deadline().period = to_duration(spec.deadline);
+  if (bus::detail::fastdds_data_sharing()) {
+    qos.data_sharing().automatic();
+  } else {
+    qos.data_sharing().off();
+  }
 }
 
 class FastBareLink final : public PingLink {

@@ -37,15 +37,13 @@ struct ParticipantConfig {
   std::vector<std::string> partitions;  // DDS partitions for every endpoint
   std::string fastdds_profile_file;     // Fast DDS XML with the confined transport
   std::string fastdds_profile_name;     // participant profile inside that file
-  bool fastdds_data_sharing = true;     // Fast DDS data-sharing delivery AUTO (true) or OFF
   std::string cyclone_uri;              // value for CYCLONEDDS_URI (file://... or inline XML)
 };
 
 // The shipped default for `name`: stack from `cli_stack` if given, else the
 // MVIP_DDS environment variable, else Fast DDS; domain from MVIP_DDS_DOMAIN
 // (default 0); Fast DDS profile from MVIP_FASTDDS_PROFILE, Cyclone config from
-// CYCLONEDDS_URI, each falling back to the loopback files in deployment/dds;
-// Fast DDS data sharing from MVIP_FASTDDS_DATA_SHARING (auto, the default, or off).
+// CYCLONEDDS_URI, each falling back to the loopback files in deployment/dds.
 // Throws BusError on a malformed value.
 ParticipantConfig default_participant_config(std::string name,
                                              std::optional<std::string_view> cli_stack = std::nullopt);

@@ -19,6 +19,10 @@ namespace mvip::bus::detail {
 // otherwise. Create the vendor participant from exactly this QoS.
 eprosima::fastdds::dds::DomainParticipantQos confined_fastdds_participant_qos(const ParticipantConfig& config);
 
+// Fast DDS data-sharing delivery as the backend sets it: AUTO (true) unless
+// MVIP_FASTDDS_DATA_SHARING=off; throws BusError on another value.
+bool fastdds_data_sharing();
+
 // The checked Cyclone XML of config.cyclone_uri for config.domain_id, to pass
 // to dds_create_domain() before creating the participant; throws
 // ConfinementError like the Cyclone backend.

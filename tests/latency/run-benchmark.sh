@@ -14,9 +14,9 @@
 # `mvip-latency loop` (p50/p99/p99.9/max, deadline misses, CPU per process
 # from /proc), and stops it. Then, with the loop stopped, the floor:
 # Cyclone's `ddsperf ping`/`pong` on the project's loopback profile and the
-# bare vendor and seam ping-pong of each stack. Results (JSON), the CDF data
-# and a latency CDF PNG per configuration go to --out (default
-# docs/performance); the tables replace the text between the markers in
+# bare vendor and seam ping-pong of each stack. Results (JSON) and a latency
+# CDF PNG per configuration go to --out (default docs/performance; the CDF
+# data stays in the scratch directory); the tables replace the text between the markers in
 # docs/performance.md unless --no-docs. The header names the command, the
 # commit and marks a dirty tree.
 #
@@ -81,7 +81,7 @@ cleanup() {
   if [ -n "$launcher_pid" ]; then kill -TERM "$launcher_pid" 2>/dev/null || true; wait "$launcher_pid" 2>/dev/null || true; fi
 }
 trap cleanup EXIT INT TERM
-rm -f "$out"/*.json "$out"/*.cdf "$out"/loop-*.png
+rm -f "$out"/*.json "$out"/loop-*.png
 
 # ---- the descriptor of one configuration
 
@@ -169,13 +169,13 @@ run_loop() {  # run_loop STACK PLACEMENT SCHEDULING TRANSPORT
   local tags=(--tag "stack=$stack" --tag "placement=$placement" --tag "scheduling=$scheduling" --tag "transport=$transport")
   # shellcheck disable=SC2046
   if ! env $(dds_env "$stack" "$transport") "$tool" loop --dds "$stack" --domain "$domain" --duration "$seconds" --json \
-      "${watch[@]}" --cdf "$out/$id.cdf" "${tags[@]}" >"$out/$id.json" 2>"$run/probe.err"; then
+      "${watch[@]}" --cdf "$work/$id.cdf" "${tags[@]}" >"$out/$id.json" 2>"$run/probe.err"; then
     # a row that says why, not a hole in the table (the logs stay in $run)
     local why
     why=$(tail -1 "$run/probe.err" | sed 's/"/'"'"'/g; s/^mvip-latency: //')
     printf '{"kind": "loop", "error": "%s (logs: %s)", "tags": {"stack": "%s", "placement": "%s", "scheduling": "%s", "transport": "%s"}}\n' \
       "$why" "$run" "$stack" "$placement" "$scheduling" "$transport" >"$out/$id.json"
-    printf '# latency_us fraction (no samples: the configuration failed)\n1 0\n' >"$out/$id.cdf"
+    printf '# latency_us fraction (no samples: the configuration failed)\n1 0\n' >"$work/$id.cdf"
     echo "run-benchmark: $id failed: $why" >&2
   fi
   kill -TERM "$launcher_pid" 2>/dev/null || true
@@ -187,7 +187,7 @@ run_loop() {  # run_loop STACK PLACEMENT SCHEDULING TRANSPORT
   fi
   local title="$stack, $placement, $scheduling scheduling, $transport"
   grep -q '"error"' "$out/$id.json" && title+=" (FAILED: no samples)"
-  plot_cdf "$out/$id.cdf" "$out/$id.png" "$title"
+  plot_cdf "$work/$id.cdf" "$out/$id.png" "$title"
 }
 
 run_floor() {  # run_floor STACK TRANSPORT: bare and seam ping-pong with the loop stopped

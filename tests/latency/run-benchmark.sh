@@ -80,7 +80,13 @@ launcher_pid=""
 cleanup() {
   if [ -n "$launcher_pid" ]; then kill -TERM "$launcher_pid" 2>/dev/null || true; wait "$launcher_pid" 2>/dev/null || true; fi
 }
-trap cleanup EXIT INT TERM
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+# Whether the tree is clean is decided before this run touches docs/.
+dirty=""
+[ -n "$(git -C "$ROOT" status --porcelain --untracked-files=no 2>/dev/null)" ] && dirty=" **(dirty tree: uncommitted changes, figures not reproducible from the commit)**"
+commit=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
 rm -f "$out"/*.json "$out"/loop-*.png
 
 # ---- the descriptor of one configuration
@@ -222,9 +228,6 @@ failed_result() {  # failed_result KIND WHY STACK TRANSPORT EXTRA_JSON: a result
 
 # ---- the run
 
-dirty=""
-[ -n "$(git -C "$ROOT" status --porcelain --untracked-files=no 2>/dev/null)" ] && dirty=" **(dirty tree: uncommitted changes, figures not reproducible from the commit)**"
-commit=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
 load=$(cut -d' ' -f1-3 /proc/loadavg)
 started=$(date -u '+%Y-%m-%d %H:%M UTC')
 

@@ -172,6 +172,9 @@ run_loop() {  # run_loop STACK PLACEMENT SCHEDULING TRANSPORT
   launcher_pid=$!
   local watch=()
   for p in $(wait_for_pids "$run/status.json" "$expected"); do watch+=(--watch "$p"); done
+  if [ "$transport" = iceoryx ]; then  # the probe is a RouDi client too
+    for _ in $(seq 1 150); do ss -xl 2>/dev/null | grep -q ' /tmp/roudi ' && break; sleep 0.1; done
+  fi
   local tags=(--tag "stack=$stack" --tag "placement=$placement" --tag "scheduling=$scheduling" --tag "transport=$transport")
   # shellcheck disable=SC2046
   if ! env $(dds_env "$stack" "$transport") "$tool" loop --dds "$stack" --domain "$domain" --duration "$seconds" --json \

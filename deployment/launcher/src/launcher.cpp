@@ -25,13 +25,13 @@ void say(const std::string& line) { std::cout << "[launcher] " << line << std::e
 // earlier instance does not count.
 void wait_until_ready(const ProcessPlan& p, runtime::ChildProcess& child,
                       std::filesystem::file_time_type started) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
   std::error_code ec;
   while (std::chrono::steady_clock::now() < deadline && child.running()) {
     if (std::filesystem::exists(p.ready_path, ec) && std::filesystem::last_write_time(p.ready_path, ec) >= started) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  say(p.name + ": " + p.ready_path + " did not appear within 5 s; starting the next processes anyway");
+  say(p.name + ": " + p.ready_path + " did not appear within 15 s; starting the next processes anyway");
 }
 
 class ChildHandle : public SupervisedProcess {

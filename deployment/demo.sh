@@ -53,20 +53,9 @@ echo "Starting the flight processes on loopback, domain $DOMAIN ($STACK: $DESCRI
 PIDS+=($!)
 sleep 3
 
-# ISOLATE needs a floater settled at the centre; on a busy machine real-time
-# jitter can unsettle it for a moment, and an operator simply tries again.
-isolate() {
-  for attempt in 1 2 3; do
-    ground mode isolate && return 0
-    echo "(ISOLATE refused, attempt $attempt of 3; trying again in 2 s)"
-    sleep 2
-  done
-  return 1
-}
-
 ground status
 ground mode levitate
-isolate
+ground mode isolate
 if [ -t 1 ]; then
   ground watch --duration "$WATCH_S"
 else

@@ -69,15 +69,9 @@ TEST(Calibration, ConvergesInClosedLoopAndControlAppliesTheRectification) {
   EXPECT_LT(off.diagonal().cwiseAbs().maxCoeff(), 0.05);
   EXPECT_LT((off - core::Mat6(off.diagonal().asDiagonal())).cwiseAbs().maxCoeff(), 0.05);
 
-  // CALIBRATE hands back to LEVITATE wherever the sweep left the floater:
-  // ISOLATE is accepted once the loops have brought it back and it is settled
-  // there, as an operator would retry.
-  bool isolating = false;
-  for (int attempt = 0; attempt < 15 && !isolating; ++attempt) {
-    isolating = s.command(msg::Mode::kIsolate).final_stage == msg::AckStage::kCompleted;
-    if (!isolating) std::this_thread::sleep_for(1s);
-  }
-  ASSERT_TRUE(isolating) << s.system.logs();
+  // CALIBRATE completed only once LEVITATE had brought the floater back from
+  // wherever the sweep left it and it was settled: ISOLATE goes first time.
+  ASSERT_TRUE(s.completes(msg::Mode::kIsolate));
   const auto estimates = s.probe.collect_estimates(2000, 30s);
   ASSERT_EQ(estimates.size(), 2000u) << s.system.logs();
   const AxisNoise noise = pose_noise(estimates);

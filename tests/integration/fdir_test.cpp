@@ -52,6 +52,16 @@ TEST(Fdir, LosingControllabilityLocksWithoutTouchingTheStator) {
   ASSERT_TRUE(lock);
   std::printf("  coils 1 and 5 open: %s\n", lock->text.c_str());
   EXPECT_FALSE(s.probe.wait_for_event(510, "", 1s)) << "the floater touched an end stop";
+  EXPECT_NE(s.system.logs(1u << 24).find("health: event 400: emergency lock: healthy coils cannot produce"),
+            std::string::npos) << "health did not log the emergency lock\n" << s.system.logs();
+  // Leaving the emergency lock needs the operator, and only once the fault has gone.
+  const auto levitate = s.command(msg::Mode::kLevitate, 10s);
+  EXPECT_EQ(levitate.final_stage, msg::AckStage::kRejected);
+  EXPECT_NE(levitate.reason.find("emergency lock not acknowledged"), std::string::npos) << levitate.reason;
+  const auto ack = s.acknowledge_fault();
+  EXPECT_EQ(ack.final_stage, msg::AckStage::kRejected);
+  EXPECT_NE(ack.reason.find("fault still active: healthy coils cannot produce"), std::string::npos) << ack.reason;
+  EXPECT_EQ(s.probe.mode_state()->mode, msg::Mode::kEmergencyLocked);
   EXPECT_EQ(s.system.not_running(), "") << s.system.logs();
 }
 

@@ -46,15 +46,10 @@ TEST(OperatorConsole, ScriptedRunCommandsTheModesAndReportsEveryStage) {
   for (const char* stage : {"ACCEPTED", "EXECUTING", "COMPLETED"}) {
     EXPECT_NE(levitate.output.find(stage), std::string::npos) << stage;
   }
-  // ISOLATE needs the floater settled; right after LEVITATE completes the
-  // settle hold can restart on a noisy velocity sample (seen once in CI), and
-  // the operator's procedure is then to try again: at most three times.
-  int isolate = 1;
-  for (int attempt = 0; attempt < 3 && isolate != 0; ++attempt) {
-    if (attempt > 0) std::this_thread::sleep_for(1s);
-    isolate = console(s.system, {"mode", "isolate"}).exit_code;
-  }
-  ASSERT_EQ(isolate, 0) << s.system.logs();
+  // A first ISOLATE after LEVITATE COMPLETED succeeds: the settle hold has
+  // hysteresis, so a noisy sample right after the goal cannot undo it.
+  const auto isolate = console(s.system, {"mode", "isolate"});
+  ASSERT_EQ(isolate.exit_code, 0) << isolate.output << s.system.logs();
 
   const auto status = console(s.system, {"status"});
   EXPECT_EQ(status.exit_code, 0);
@@ -62,10 +57,16 @@ TEST(OperatorConsole, ScriptedRunCommandsTheModesAndReportsEveryStage) {
   for (const char* component : {"plant", "sensing", "control", "allocation", "health", "calibration"}) {
     EXPECT_NE(status.output.find(component), std::string::npos) << component << " missing from status";
   }
+  // Nothing to acknowledge: the acknowledgement is refused with the reason, and is on record.
+  const auto ack = console(s.system, {"ack-fault"});
+  EXPECT_EQ(ack.exit_code, 1);
+  EXPECT_NE(ack.output.find("REJECTED"), std::string::npos) << ack.output;
+  EXPECT_NE(ack.output.find("no emergency lock to acknowledge (mode ISOLATE)"), std::string::npos) << ack.output;
   const auto history = console(s.system, {"history"});
   EXPECT_EQ(history.exit_code, 0);
   EXPECT_NE(history.output.find("LEVITATE"), std::string::npos);
   EXPECT_NE(history.output.find("REJECTED"), std::string::npos);
+  EXPECT_NE(history.output.find("ACK_FAULT"), std::string::npos) << history.output;
 
   EXPECT_EQ(console(s.system, {"mode", "lock"}).exit_code, 0) << s.system.logs();
   EXPECT_EQ(console(s.system, {"mode", "hover"}).exit_code, 2);

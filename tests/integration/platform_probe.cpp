@@ -16,6 +16,7 @@ PlatformProbe::PlatformProbe(const std::string& stack, std::uint32_t domain) {
   mode_reader_ = participant_->create_reader(bus::topics::kModeState);
   event_reader_ = participant_->create_reader(bus::topics::kEvent);
   estimate_reader_ = participant_->create_reader(bus::topics::kStateEstimate);
+  health_reader_ = participant_->create_reader(bus::topics::kHealthStatus);
 }
 
 void PlatformProbe::drain() {
@@ -51,6 +52,23 @@ std::vector<msg::StateEstimate> PlatformProbe::collect_estimates(std::size_t fra
     if (estimate_reader_->wait(std::chrono::milliseconds(20))) estimate_reader_->take_data(out, frames - out.size());
   }
   return out;
+}
+
+bool PlatformProbe::wait_for_health(const std::string& component, std::uint32_t fault_bits,
+                                    std::chrono::milliseconds timeout) {
+  const auto until = Clock::now() + timeout;
+  std::vector<msg::HealthStatus> reports;
+  while (Clock::now() < until) {
+    reports.clear();
+    health_reader_->take_data(reports);
+    for (const auto& r : reports) {
+      if (r.component_name == component && r.state == msg::ComponentState::kNominal && (r.fault_bits & fault_bits) == 0) {
+        return true;
+      }
+    }
+    health_reader_->wait(std::chrono::milliseconds(20));
+  }
+  return false;
 }
 
 std::vector<msg::Event> PlatformProbe::events() {

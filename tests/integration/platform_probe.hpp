@@ -16,6 +16,10 @@
 
 namespace mvip::integration {
 
+// Health's HealthStatus.fault_bits bit: set while health does not hear the
+// 2 kHz loop streams, when it refuses LEVITATE (docs/icd.md).
+inline constexpr std::uint32_t kHealthLoopNotHeard = 1u << 0;
+
 class PlatformProbe {
  public:
   PlatformProbe(const std::string& stack, std::uint32_t domain);
@@ -29,6 +33,9 @@ class PlatformProbe {
   // The next `frames` StateEstimates from now (consecutive sensor frames of
   // the platform's time), or fewer if `wall_bound` passes first.
   std::vector<msg::StateEstimate> collect_estimates(std::size_t frames, std::chrono::milliseconds wall_bound);
+  // Until `component`'s HealthStatus says NOMINAL with none of `fault_bits`
+  // set (e.g. health hearing the loop); false on timeout.
+  bool wait_for_health(const std::string& component, std::uint32_t fault_bits, std::chrono::milliseconds timeout);
   // Every Event heard so far (the probe keeps them all).
   std::vector<msg::Event> events();
   // The first event whose code is `code` and whose text contains `text`, waiting up to `timeout`.
@@ -41,6 +48,7 @@ class PlatformProbe {
   std::unique_ptr<bus::Reader<msg::ModeState>> mode_reader_;
   std::unique_ptr<bus::Reader<msg::Event>> event_reader_;
   std::unique_ptr<bus::Reader<msg::StateEstimate>> estimate_reader_;
+  std::unique_ptr<bus::Reader<msg::HealthStatus>> health_reader_;
   std::optional<msg::ModeState> mode_;
   std::vector<msg::Event> events_;
 };

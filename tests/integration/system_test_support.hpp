@@ -35,19 +35,16 @@ struct RunningSystem {
     return outcome;
   }
 
+  // The operator's ack-fault (an ACK_FAULT command), printing every stage.
+  ground::CommandOutcome acknowledge_fault(std::chrono::milliseconds wait = 15s) {
+    return client.command(msg::CommandKind::kAckFault, msg::Mode::kLocked, 0.0, wait, [&](const msg::CommandAck& a) {
+      std::printf("  ACK_FAULT: %s%s%s\n", msg::to_string(a.stage), a.reason.empty() ? "" : ": ", a.reason.c_str());
+    });
+  }
+
   // True once the command completed; a failure message with the logs otherwise.
-  // Health refuses LEVITATE until it has heard the loop's streams itself; on a
-  // loaded machine its discovery can finish seconds after the probe's (Fast
-  // DDS repairs missed announcements every 3 s), so that refusal is retried
-  // for up to 10 s, as an operator would.
   ::testing::AssertionResult completes(msg::Mode mode, std::chrono::milliseconds wait = 60s) {
-    auto outcome = command(mode, wait);
-    for (int retry = 0; retry < 20 && outcome.final_stage == msg::AckStage::kRejected &&
-                        outcome.reason.find("flight loop is not running") != std::string::npos;
-         ++retry) {
-      std::this_thread::sleep_for(500ms);
-      outcome = command(mode, wait);
-    }
+    const auto outcome = command(mode, wait);
     if (outcome.final_stage == msg::AckStage::kCompleted && !outcome.timed_out) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << msg::to_string(mode) << " did not complete ("
                                          << (outcome.timed_out ? "no final ack" : msg::to_string(outcome.final_stage))
@@ -59,8 +56,11 @@ struct RunningSystem {
   ground::CommandClient client;
 };
 
-// Health is up and has published LOCKED, and the loop is running (health
-// refuses LEVITATE before it does).
+// Health is up and has published LOCKED, the loop is running, and health
+// hears it (its HealthStatus without kHealthLoopNotHeard): what gates
+// LEVITATE. Health's endpoint discovery can finish seconds after the probe's
+// on a loaded machine (Fast DDS repairs missed announcements every 3 s), so
+// this waits for health's own word rather than for the probe's streams.
 inline ::testing::AssertionResult ready(RunningSystem& s) {
   if (!s.probe.wait_for_mode(msg::Mode::kLocked, 20s)) {
     return ::testing::AssertionFailure() << "no LOCKED ModeState within 20 s\n" << s.system.logs();
@@ -68,7 +68,9 @@ inline ::testing::AssertionResult ready(RunningSystem& s) {
   if (s.probe.collect_estimates(100, 20s).size() < 100) {
     return ::testing::AssertionFailure() << "no state estimates within 20 s\n" << s.system.logs();
   }
-  std::this_thread::sleep_for(100ms);  // health polls at 100 Hz: let it see the streams
+  if (!s.probe.wait_for_health("health", kHealthLoopNotHeard, 20s)) {
+    return ::testing::AssertionFailure() << "health did not hear the loop within 20 s\n" << s.system.logs();
+  }
   return ::testing::AssertionSuccess();
 }
 

@@ -58,12 +58,9 @@ LoopRun run_loop(bool colocated, int domain) {
   };
   if (!probe.wait_for_mode(msg::Mode::kLocked, 30s)) return fail("no LOCKED ModeState within 30 s");
   if (probe.collect_estimates(100, 30s).size() < 100) return fail("the loop does not run");
-  std::this_thread::sleep_for(200ms);  // health polls at 100 Hz: let it see the streams
+  if (!probe.wait_for_health("health", integration::kHealthLoopNotHeard, 30s)) return fail("health does not hear the loop");
   if (!ground_mode(domain, "levitate")) return fail("LEVITATE did not complete");
-  bool isolating = false;
-  // The settle hold can restart right after LEVITATE: an operator tries again.
-  for (int attempt = 0; attempt < 3 && !isolating; ++attempt) isolating = ground_mode(domain, "isolate");
-  if (!isolating) return fail("ISOLATE refused 3 times");
+  if (!ground_mode(domain, "isolate")) return fail("ISOLATE did not complete");  // first time: settle has hysteresis
   probe.collect_estimates(2000, 60s);  // 1 s for the switch to ISOLATE to settle
   run.estimates = probe.collect_estimates(kFrames, 60s);
   if (run.estimates.size() < kFrames) return fail("only " + std::to_string(run.estimates.size()) + " estimates");

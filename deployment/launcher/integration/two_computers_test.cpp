@@ -110,9 +110,7 @@ TEST(TwoComputers, LoopClosesAcrossComputersAndEachLinkCutEndsSafely) {
 
   ASSERT_TRUE(eventually([&] { return mode_of(ground.status()) == "LOCKED"; }, 40s)) << logs();
   ASSERT_EQ(ground.run({"mode", "levitate"}, 60s).exit, 0) << logs();
-  bool isolating = false;
-  for (int attempt = 0; attempt < 3 && !isolating; ++attempt) isolating = ground.run({"mode", "isolate"}, 60s).exit == 0;
-  ASSERT_TRUE(isolating) << "ISOLATE refused 3 times\n" << logs();
+  ASSERT_EQ(ground.run({"mode", "isolate"}, 60s).exit, 0) << logs();  // first time: settle has hysteresis
 
   // Cut the ground's cable for 3 s while its console watches.
   const std::string watch_log = dir.path() + "/watch.log";

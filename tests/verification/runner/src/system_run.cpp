@@ -52,34 +52,19 @@ struct Session {
 
 bool completed(const std::string& stage) { return stage == msg::to_string(msg::AckStage::kCompleted); }
 
-// ISOLATE needs a settled floater; the settle hold can restart just after
-// LEVITATE completes, so the operator's procedure retries (docs/operations.md).
-std::string isolate(Session& s) {
-  std::string stage;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    stage = s.command(msg::Mode::kIsolate, 0.0, 60s);
-    if (completed(stage)) return stage;
-    std::this_thread::sleep_for(1s);
-  }
-  return stage;
-}
-
 std::string bring_up(Session& s, const RunPlan& plan, RunOutcome& out) {
   if (!s.probe.wait_for_mode(msg::Mode::kLocked, 30s)) return "no LOCKED ModeState within 30 s";
   if (s.probe.collect_estimates(100, 30s).size() < 100) return "no state estimates within 30 s";
-  std::this_thread::sleep_for(200ms);  // health polls at 100 Hz: let it see the streams
+  if (!s.probe.wait_for_health("health", integration::kHealthLoopNotHeard, 30s)) return "health did not hear the loop within 30 s";
   if (auto st = s.command(msg::Mode::kLevitate, 0.0, 60s); !completed(st)) return "LEVITATE: " + st;
   if (plan.calibrate) {
     out.calibration = s.command(msg::Mode::kCalibrate, plan.calibrate_timeout_s,
                                 std::chrono::milliseconds(static_cast<int>(plan.calibrate_timeout_s * 2000 + 60000)));
+    // CALIBRATE completes once the floater is back at the centre and settled
+    // (docs/operations.md): the ISOLATE below is accepted first time.
     if (!s.probe.wait_for_mode(msg::Mode::kLevitate, 30s)) return "not back in LEVITATE after CALIBRATE";
-    // The sweep leaves the floater moving: ISOLATE is refused until it has
-    // settled at the centre again (measured: three retries 1 s apart were too soon).
-    const double settled_by = s.platform_s() + 5.0;
-    const auto bound = Clock::now() + 60s;
-    while (s.platform_s() < settled_by && Clock::now() < bound) std::this_thread::sleep_for(100ms);
   }
-  if (auto st = isolate(s); !completed(st)) return "ISOLATE: " + st;
+  if (auto st = s.command(msg::Mode::kIsolate, 0.0, 60s); !completed(st)) return "ISOLATE: " + st;
   out.isolate_at_s = s.platform_s();
   if (out.isolate_at_s >= plan.isolate_by_s) {
     return "ISOLATE reached at " + std::to_string(out.isolate_at_s) + " s, after the planned " +

@@ -14,7 +14,7 @@ add_library(mvip_integration_support INTERFACE)
 target_link_libraries(mvip_integration_support INTERFACE mvip_system_harness GTest::gtest)
 
 file(GLOB MVIP_IT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/(replay|calibration)_test\\.cpp$")
+list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/(replay|calibration|mode_cycling)_test\\.cpp$")
 mvip_add_test(NAME mvip_integration_tests SOURCES ${MVIP_IT_TESTS} LIBS mvip_integration_support
               LABELS integration TIMEOUT 240 SERIAL)
 # The cross-vendor replay tests are interop tests too (label interop, names
@@ -25,10 +25,14 @@ mvip_add_test(NAME mvip_replay_tests SOURCES replay_test.cpp LIBS mvip_integrati
 # its own binary, so its longer bound does not loosen the others'.
 mvip_add_test(NAME mvip_calibration_system_tests SOURCES calibration_test.cpp LIBS mvip_integration_support
               LABELS integration TIMEOUT 480 SERIAL)
+# Six mode cycles with a CALIBRATE among them, and cycles on the shaken stator.
+mvip_add_test(NAME mvip_mode_cycling_system_tests SOURCES mode_cycling_test.cpp LIBS mvip_integration_support
+              LABELS integration TIMEOUT 600 SERIAL)
 set(MVIP_SYSTEM_EXECUTABLES mvip-ground mvip-record mvip-replay mvip-archive mvip-plant mvip-sensing mvip-control
     mvip-allocation mvip-health mvip-calibration)
 if(MVIP_BUILD_TESTS)
   add_dependencies(mvip_integration_tests ${MVIP_SYSTEM_EXECUTABLES})
   add_dependencies(mvip_replay_tests ${MVIP_SYSTEM_EXECUTABLES})
   add_dependencies(mvip_calibration_system_tests ${MVIP_SYSTEM_EXECUTABLES})
+  add_dependencies(mvip_mode_cycling_system_tests ${MVIP_SYSTEM_EXECUTABLES})
 endif()

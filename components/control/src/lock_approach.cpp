@@ -17,7 +17,8 @@ double positive(double v, const char* name) {
 }  // namespace
 
 LockApproach::LockApproach(const LockApproachConfig& c, double period_s)
-    : weight_step_(positive(period_s, "period_s") / positive(c.fade_s, "fade_s")) {
+    : fade_steps_(std::max(1L, std::lround(positive(c.fade_s, "fade_s") / positive(period_s, "period_s")))),
+      weight_steps_(fade_steps_) {
   const double v = positive(c.return_speed_mps, "return_speed_mps") * period_s;
   const double w = positive(c.return_rate_radps, "return_rate_radps") * period_s;
   max_step_ << v, v, v, w, w, w;
@@ -36,7 +37,7 @@ void LockApproach::observe_stator(const core::Vec3& reading) {
 }
 
 void LockApproach::on_locked() {
-  weight_ = 1.0;
+  weight_steps_ = fade_steps_;
   returning_ = false;
   last_.setZero();
 }
@@ -54,8 +55,8 @@ core::Pose LockApproach::setpoint(bool locking, const core::Pose& setpoint) {
 }
 
 double LockApproach::follow(bool following) {
-  weight_ = std::clamp(weight_ + (following ? weight_step_ : -weight_step_), 0.0, 1.0);
-  return weight_;
+  weight_steps_ = std::clamp(weight_steps_ + (following ? 1L : -1L), 0L, fade_steps_);
+  return weight();
 }
 
 }  // namespace mvip::control

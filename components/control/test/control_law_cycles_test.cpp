@@ -98,7 +98,7 @@ TEST(ControlLawCycles, LiftOffFromAShakenStatorStartsByFollowingIt) {
   const double stator = busy_estimate(d.k - 1).stator_accel(0);
   // Loops from rest at the clamped pose: the first command is the feed-forward m * a_stator.
   ASSERT_GT(std::abs(stator), 0.1) << "pick a frame where the stator accelerates";
-  // Within 4 % of the 0.5 m/s^2 amplitude: the high-pass's 1 degree of phase at 3 Hz, the cable term.
+  // Within 4 % of the 0.5 m/s^2 amplitude: the high-pass's phase at 3 Hz, the cable term.
   EXPECT_NEAR(w[0](0), 8.0 * stator, 0.04 * 8.0 * 0.5) << "the floater keeps moving with the stator";
   d.run(Mode::kLevitate, 4000);
   EXPECT_EQ(d.law.approach().weight(), 1.0) << "LEVITATE holds the centre of the moving stator";

@@ -16,9 +16,9 @@
 //
 // The stator acceleration fed forward is the accelerometer's reading through a
 // first-order high-pass (stator_highpass_hz): that removes gravity and the
-// sensor's bias, which the loops' integrators hold anyway, at 1 % gain and 1
-// degree of phase at 3 Hz. It runs on every estimate, clamped or not, so it is
-// settled at lift-off.
+// sensor's bias, which the loops' integrators hold anyway, with 0.2 degree of
+// phase at 3 Hz. It starts at rest on the first reading and runs on every
+// estimate, clamped or not, so it is settled at lift-off.
 //
 // Return to the centre: in LOCKING the setpoint moves from wherever it was
 // (an ISOLATE offset, the circle, the CALIBRATE sweep) to the centre at no
@@ -33,7 +33,7 @@ struct LockApproachConfig {
   double fade_s = 2.0;                 // stator following 0 <-> 1: 6 periods of the 3 Hz worst case
   double return_speed_mps = 1e-3;      // translation setpoint rate in LOCKING
   double return_rate_radps = 10e-3;    // rotation setpoint rate in LOCKING
-  double stator_highpass_hz = 0.05;    // DC block of the fed-forward stator acceleration
+  double stator_highpass_hz = 0.01;    // DC block of the fed-forward stator acceleration
 };
 
 class LockApproach {
@@ -51,19 +51,19 @@ class LockApproach {
   // Every estimate's stator accelerometer reading (m/s^2), clamped or floating.
   void observe_stator(const core::Vec3& reading);
   // The feed-forward force of this period: weight * mass * high-passed stator acceleration.
-  core::Vec3 feed_forward(double mass_kg) const { return weight_ * mass_kg * stator_hp_; }
+  core::Vec3 feed_forward(double mass_kg) const { return weight() * mass_kg * stator_hp_; }
 
-  double weight() const { return weight_; }
+  double weight() const { return static_cast<double>(weight_steps_) / static_cast<double>(fade_steps_); }
   bool returning() const { return returning_; }
 
  private:
-  double weight_step_;
+  long fade_steps_;  // periods in fade_s; the weight is weight_steps_ / fade_steps_, exactly 0 and 1 at the ends
   core::Vec6 max_step_;
   double hp_pole_;  // tau / (tau + Ts)
   bool hp_started_ = false;
   core::Vec3 stator_in_ = core::Vec3::Zero();
   core::Vec3 stator_hp_ = core::Vec3::Zero();
-  double weight_ = 1.0;
+  long weight_steps_;
   bool returning_ = false;
   core::Vec6 last_ = core::Vec6::Zero();  // the setpoint flown in the last period
 };

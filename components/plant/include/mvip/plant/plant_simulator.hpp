@@ -32,12 +32,15 @@ inline constexpr std::uint32_t kEventFaultInjected = 600;  // warning, a schedul
 // stator, continuously for dwell_s: closing them off centre or on a floater
 // still moving relative to the stator would strike it. The mode manager sees
 // them closed and orders LOCKED, and the coils go off (docs/operations.md,
-// "LOCK sequence"). The window is about 40x the closed-loop noise at the
-// centre (< 5 um, < 0.02 mm/s), so a held floater meets it at once.
+// "LOCK sequence"). The window is far above the closed-loop noise at the
+// centre (< 5 um, < 0.02 mm/s), and wide enough for a floater that follows a
+// stator shaken at the worst case to within a few per cent; a tenth of that
+// stator's 52 mm/s, and the dwell longer than a pass of a 3 Hz swing through
+// 0.2 mm, keep the clamps off a floater that streaks past the centre.
 struct ClampCapture {
   double position_m = 0.2e-3;    // every translation, relative to the stator
   double angle_rad = 2e-3;       // every rotation
-  double velocity_mps = 1e-3;    // every translational rate
+  double velocity_mps = 5e-3;    // every translational rate: a tenth of the worst-case stator speed
   double rate_radps = 10e-3;     // every Euler-angle rate
   double dwell_s = 0.2;          // continuously inside before the clamps close
 };

@@ -91,7 +91,9 @@ TEST(ModeCycling, LockAgainstTheWorstCaseShakeReturnsHoldsAndClampsThenLevitates
 
   const double lock_s = step(s, msg::Mode::kLocked, 1);
   std::printf("  LOCK against the shaken stator: EXECUTING -> COMPLETED %.3f s\n", lock_s);
-  EXPECT_GT(lock_s, 2.0) << "clamped before the floater could follow the stator (the 2 s fade)";
+  // The old capture closed 20-80 ms after EXECUTING on a floater streaking past
+  // the centre; following the stator takes most of the 2 s fade.
+  EXPECT_GT(lock_s, 1.0) << "clamped before the floater could follow the stator";
   // Still shaking: LEVITATE lifts off following the stator without a kick.
   // It cannot settle within 50 um of a stator moving 2.8 mm (it follows it to
   // a few per cent), so it times out into the controlled lock, which clamps.

@@ -27,7 +27,7 @@ LockApproach::LockApproach(const LockApproachConfig& c, double period_s)
 }
 
 void LockApproach::observe_stator(const core::Vec3& reading) {
-  if (!reading.allFinite()) return;  // hold the last output; control rejects such an estimate anyway
+  if (!reading.allFinite()) return;  // a broken reading is skipped: the filter holds its output
   if (!hp_started_) {  // start at rest on the first reading: gravity and bias never pass
     hp_started_ = true;
     stator_in_ = reading;

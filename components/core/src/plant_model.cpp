@@ -19,8 +19,10 @@ constexpr double kStopLeverArm = 0.1;        // m: rotational stop = linear stop
 constexpr std::size_t kContactCapacity = 256;
 constexpr double kMinCosPitch = 1e-9;        // keeps Euler rates finite at theta = +/-90 deg
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("PlantModel: " + what);
+// `what` is a literal: a std::string parameter would allocate on every call,
+// and advance() calls this at every step of the plant's loop thread.
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("PlantModel: ") + what);
 }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }

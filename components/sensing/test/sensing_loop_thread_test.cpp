@@ -25,9 +25,9 @@ TEST(SensingLoopThread, ProbesSeeAnAllocationAndALockOnALoopThread) {
   std::atomic<bool> done{false};
   {
     runtime::LoopThread thread("loop-probe", {}, [&](const std::atomic<bool>&) {
-      auto* p = new int(42);
+      void* p = ::operator new(64);  // a direct call: never elided like a new-expression may be
       { std::lock_guard lock(mutex); }
-      delete p;
+      ::operator delete(p);
       done = true;
     });
     while (!done) std::this_thread::yield();

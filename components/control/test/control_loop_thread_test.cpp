@@ -33,6 +33,9 @@ TEST(ControlLoopThread, HundredThousandCyclesWithoutAllocationOrLock) {
   const std::uint64_t done = runtime::testing::drive_loop(
       node, *estimates, *commands, {},
       [&](std::uint64_t k) {
+        // ModeState as health sends it (at least every second): the run
+        // outlasts the supervisor watch's 3 s on a loaded machine.
+        if (k % 1000 == 0) modes->write(test::mode_state(msg::Mode::kIsolate));
         if (k % 20 == 0) {
           msg::CoilCurrents c;
           c.sensor_seq = k;

@@ -19,7 +19,7 @@ runtime::ComponentRegistration registration() {
             app.add_option_function<double>(
                    "--loop-silence-ms",
                    [opts](double ms) { opts->fault_monitor.loop_silence_ns = static_cast<std::uint64_t>(ms * 1e6); },
-                   "a 2 kHz stream silent this long while floating counts as lost (default 50)")
+                   "a 100 Hz monitor stream silent this long while floating counts as lost (default 60)")
                 ->check(CLI::Range(1.0, 60000.0));
           },
           [opts](const runtime::NodeContext& ctx) { return std::make_unique<HealthNode>(ctx, *opts); },

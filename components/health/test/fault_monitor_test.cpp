@@ -215,10 +215,10 @@ TEST(FaultMonitor, LoopSilenceCountsOnlyWhileFloating) {
   f.on_state_estimate(estimate_at(core::Vec6::Zero()), t);
   f.on_wrench_command(msg::WrenchCommand{}, t);
   f.on_coil_currents(msg::CoilCurrents{}, t);
-  EXPECT_TRUE(f.assess(Mode::kLevitate, t + 50 * kMs).lost.empty());
-  f.on_state_estimate(estimate_at(core::Vec6::Zero()), t + 50 * kMs);
-  f.on_wrench_command(msg::WrenchCommand{}, t + 50 * kMs);
-  const auto a = f.assess(Mode::kLevitate, t + 50 * kMs + 1);
+  EXPECT_TRUE(f.assess(Mode::kLevitate, t + 60 * kMs).lost.empty());
+  f.on_state_estimate(estimate_at(core::Vec6::Zero()), t + 60 * kMs);
+  f.on_wrench_command(msg::WrenchCommand{}, t + 60 * kMs);
+  const auto a = f.assess(Mode::kLevitate, t + 60 * kMs + 1);
   ASSERT_EQ(a.lost.size(), 1u);
   EXPECT_EQ(a.lost[0].rfind("allocation: coil_currents silent for", 0), 0u) << a.lost[0];
 }
@@ -231,10 +231,10 @@ TEST(FaultMonitor, SaysWhichLoopStreamsAreIdleInAnyMode) {
   f.on_state_estimate(estimate_at(core::Vec6::Zero()), kS);
   f.on_wrench_command(msg::WrenchCommand{}, kS);
   f.on_coil_currents(msg::CoilCurrents{}, kS);
-  EXPECT_EQ(f.assess(Mode::kLocked, kS + 50 * kMs).loop_idle_reason, "");
-  f.on_state_estimate(estimate_at(core::Vec6::Zero()), kS + 60 * kMs);
-  f.on_wrench_command(msg::WrenchCommand{}, kS + 60 * kMs);
-  const auto a = f.assess(Mode::kLocked, kS + 60 * kMs);
+  EXPECT_EQ(f.assess(Mode::kLocked, kS + 60 * kMs).loop_idle_reason, "");
+  f.on_state_estimate(estimate_at(core::Vec6::Zero()), kS + 70 * kMs);
+  f.on_wrench_command(msg::WrenchCommand{}, kS + 70 * kMs);
+  const auto a = f.assess(Mode::kLocked, kS + 70 * kMs);
   EXPECT_EQ(a.loop_idle_reason, "coil_currents silent");
   EXPECT_FALSE(a.emergency_lock_reason) << "an idle loop while locked is no fault";
 }
@@ -287,14 +287,14 @@ TEST(FaultMonitor, ASilentHundredHertzMonitorStreamIsLostWithinTheBound) {
     ASSERT_TRUE(f.assess(Mode::kIsolate, t).lost.empty()) << t;
   }
   const std::uint64_t last_wrench = t - 10 * kMs;
-  for (; t <= last_wrench + 50 * kMs; t += 10 * kMs) {  // control falls silent
+  for (; t <= last_wrench + 60 * kMs; t += 10 * kMs) {  // control falls silent
     hear_monitors(f, t, false);
-    ASSERT_TRUE(f.assess(Mode::kIsolate, t).lost.empty()) << "within 50 ms of the last sample: " << t - last_wrench;
+    ASSERT_TRUE(f.assess(Mode::kIsolate, t).lost.empty()) << "within 60 ms of the last sample: " << t - last_wrench;
   }
   hear_monitors(f, t, false);
   const auto a = f.assess(Mode::kIsolate, t);  // the first poll after the bound
   ASSERT_EQ(a.lost.size(), 1u);
-  EXPECT_EQ(a.lost[0].rfind("control: wrench_command silent for 60 ms", 0), 0u) << a.lost[0];
+  EXPECT_EQ(a.lost[0].rfind("control: wrench_command silent for 70 ms", 0), 0u) << a.lost[0];
   EXPECT_TRUE(a.emergency_lock_reason.has_value());
   EXPECT_EQ(count_code(a, 300), 1);
 }

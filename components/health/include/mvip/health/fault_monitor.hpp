@@ -23,9 +23,11 @@ struct FaultMonitorConfig {
   // (the plant in simulation, the coil drivers on hardware).
   std::vector<std::string> coil_reporters{"plant", "coil_drivers"};
   std::uint64_t heartbeat_timeout_ns = 3'000'000'000ULL;  // 3 periods of the 1 Hz report
-  // Silence of a 100 Hz monitor stream (mvip/monitor/*): 5 of its periods, so
-  // 4 lost best-effort samples in a row pass, and as fast as the 2 kHz rule was.
-  std::uint64_t loop_silence_ns = 50'000'000ULL;
+  // Silence of a 100 Hz monitor stream (mvip/monitor/*): the 2 kHz rule's
+  // 50 ms plus one monitor period, because the last monitor sample can be up
+  // to 10 ms older than the loop's last output. So no loop stall trips it that
+  // the 2 kHz rule passed, and 5 lost best-effort samples in a row pass.
+  std::uint64_t loop_silence_ns = 60'000'000ULL;
   // Loop components whose HealthStatus.loop is judged for deadline misses.
   std::vector<std::string> loop_components{"sensing", "control", "allocation"};
   // A loop is late when more than this fraction of its last complete second's

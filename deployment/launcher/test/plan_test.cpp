@@ -128,13 +128,6 @@ Descriptor shared_memory_host(const std::string& loop_dds, const std::string& ot
                           "s.yaml");
 }
 
-std::string env_of(const ProcessPlan& p, const std::string& key) {
-  for (const auto& [k, v] : p.env) {
-    if (k == key) return v;
-  }
-  return "";
-}
-
 TEST(Plan, SharedMemoryOnCycloneStartsASupervisedRoudiFirst) {
   const auto plan = build_plan(shared_memory_host("cyclone", "cyclone"), options(std::nullopt));
   ASSERT_EQ(plan.processes.size(), 4u);

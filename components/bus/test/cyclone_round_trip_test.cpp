@@ -44,10 +44,10 @@ msg::HealthStatus health_status() {
   return {filled(msg::kComponentNameMax, 'a'), 51, msg::ComponentState::kDegraded, msg::Mode::kCalibrate, 52, 0xa5a5,
           0x5a, loop_stats(53), 153.25, codes, filled(msg::kDetailMax, 'K')};
 }
-msg::ModeCommand mode_command() { return {61, msg::Mode::kLevitate, filled(msg::kIssuerMax, 'g'), 62, 2.75}; }
+msg::ModeCommand mode_command() { return {61, msg::Mode::kLevitate, filled(msg::kIssuerMax, 'g'), 62, 2.75, msg::CommandKind::kAckFault}; }
 msg::CommandAck command_ack() {
   return {71, msg::AckStage::kExecuting, msg::Mode::kEmergencyLocked, msg::Mode::kLocking, 72, "ground-console",
-          filled(msg::kReasonMax, 'R')};
+          filled(msg::kReasonMax, 'R'), msg::CommandKind::kAckFault};
 }
 msg::ModeState mode_state() { return {81, 82, msg::Mode::kLocking, 0xf3, 83}; }
 msg::PlatformTelemetry platform_telemetry() {

@@ -40,11 +40,11 @@ msg::HealthStatus sample_of(TypeTag<msg::HealthStatus>) {
           loop_stats(4.0), 37.5, {3, 1, 4, 1, 5}, std::string(msg::kDetailMax, 'd')};  // detail exactly at its bound
 }
 msg::ModeCommand sample_of(TypeTag<msg::ModeCommand>) {
-  return {42, msg::Mode::kLevitate, "ground", 43, 2.5};
+  return {42, msg::Mode::kLevitate, "ground", 43, 2.5, msg::CommandKind::kAckFault};
 }
 msg::CommandAck sample_of(TypeTag<msg::CommandAck>) {
   return {44, msg::AckStage::kFailed, msg::Mode::kIsolate, msg::Mode::kEmergencyLocked, 45, "console",
-          "timeout: gap did not settle"};
+          "timeout: gap did not settle", msg::CommandKind::kAckFault};
 }
 msg::ModeState sample_of(TypeTag<msg::ModeState>) { return {46, 47, msg::Mode::kLocking, 0x5a, 48}; }
 msg::PlatformTelemetry sample_of(TypeTag<msg::PlatformTelemetry>) {

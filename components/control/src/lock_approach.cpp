@@ -18,7 +18,7 @@ double positive(double v, const char* name) {
 
 LockApproach::LockApproach(const LockApproachConfig& c, double period_s)
     : fade_steps_(std::max(1L, std::lround(positive(c.fade_s, "fade_s") / positive(period_s, "period_s")))),
-      weight_steps_(fade_steps_) {
+      weight_steps_(0) {
   const double v = positive(c.return_speed_mps, "return_speed_mps") * period_s;
   const double w = positive(c.return_rate_radps, "return_rate_radps") * period_s;
   max_step_ << v, v, v, w, w, w;
@@ -37,7 +37,7 @@ void LockApproach::observe_stator(const core::Vec3& reading) {
 }
 
 void LockApproach::on_locked() {
-  weight_steps_ = fade_steps_;
+  weight_steps_ = 0;
   returning_ = false;
   last_.setZero();
 }

@@ -1,9 +1,9 @@
 // Mode cycling in the control law: every locked step clears the running state
 // (loops, setpoint program, sweep, stator following), so a LEVITATE after any
 // number of LEVITATE / ISOLATE / CALIBRATE / LOCKING cycles commands exactly
-// what the first did; the rectification, calibration data, is kept. Lifted
-// off, in LEVITATE and in LOCKING the floater follows a moving stator; in
-// ISOLATE it fades free of it (LockApproach).
+// what the first did; the rectification, calibration data, is kept. Only in
+// LOCKING does the floater follow a moving stator (LockApproach); it lifts
+// off, levitates and isolates free of it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,19 +91,11 @@ TEST(ControlLawCycles, AnAppliedRectificationIsKeptAcrossCycles) {
   EXPECT_TRUE(d.law.controller().rectification().isApprox(r.rectification));
 }
 
-TEST(ControlLawCycles, LiftOffFromAShakenStatorStartsByFollowingIt) {
+TEST(ControlLawCycles, LevitateAndIsolateFlyFreeOfAShakenStator) {
   Driver d;
-  d.run(Mode::kLocked, 20250);  // 10 s clamped (the stator filter has settled), stopping mid-swing
-  const auto w = d.run(Mode::kLevitate, 1);
-  const double stator = busy_estimate(d.k - 1).stator_accel(0);
-  // Loops from rest at the clamped pose: the first command is the feed-forward m * a_stator.
-  ASSERT_GT(std::abs(stator), 0.1) << "pick a frame where the stator accelerates";
-  // Within 4 % of the 0.5 m/s^2 amplitude: the high-pass's phase at 3 Hz, the cable term.
-  EXPECT_NEAR(w[0](0), 8.0 * stator, 0.04 * 8.0 * 0.5) << "the floater keeps moving with the stator";
+  d.run(Mode::kLocked, 20250);  // 10 s clamped on the shaken stator
   d.run(Mode::kLevitate, 4000);
-  EXPECT_EQ(d.law.approach().weight(), 1.0) << "LEVITATE holds the centre of the moving stator";
-  d.run(Mode::kIsolate, 2000);
-  EXPECT_NEAR(d.law.approach().weight(), 0.5, 1e-9);
+  EXPECT_EQ(d.law.approach().weight(), 0.0) << "LEVITATE: no stator feed-forward to carry into ISOLATE";
   d.run(Mode::kIsolate, 2000);
   EXPECT_EQ(d.law.approach().weight(), 0.0) << "isolating: inertially free of the stator";
 }

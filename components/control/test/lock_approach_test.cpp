@@ -1,5 +1,5 @@
-// LockApproach: the stator-following weight slews between 1 (clamped,
-// LEVITATE, LOCKING) and 0 (ISOLATE, CALIBRATE) over the fade time, the LOCKING setpoint returns to the centre at the
+// LockApproach: the stator-following weight slews between 0 (lift-off,
+// LEVITATE, ISOLATE, CALIBRATE) and 1 (LOCKING) over the fade time, the LOCKING setpoint returns to the centre at the
 // configured rates, and the fed-forward stator acceleration is DC-free.
 #include "mvip/control/lock_approach.hpp"
 
@@ -16,14 +16,14 @@ constexpr double kTs = 1.0 / 2000.0;
 
 int steps(double seconds) { return static_cast<int>(std::lround(seconds / kTs)); }
 
-TEST(LockApproach, FollowsFullyWhenLockedThenFadesOutOverTheFadeTimeWhenFreed) {
+TEST(LockApproach, StartsFreeOfTheStatorAndFadesInOverTheFadeTimeWhileLocking) {
   LockApproach a(LockApproachConfig{}, kTs);
   a.on_locked();
-  EXPECT_EQ(a.weight(), 1.0);
-  for (int i = 0; i < steps(1.0); ++i) a.follow(false);
+  EXPECT_EQ(a.weight(), 0.0) << "a lift-off starts free of the stator";
+  for (int i = 0; i < steps(1.0); ++i) a.follow(true);
   EXPECT_NEAR(a.weight(), 0.5, 1e-9) << "half way through the 2 s fade";
   for (int i = 0; i < steps(1.0); ++i) a.follow(false);
-  EXPECT_NEAR(a.weight(), 0.0, 1e-9);
+  EXPECT_NEAR(a.weight(), 0.0, 1e-9) << "and out again at the same rate";
   for (int i = 0; i < 100; ++i) a.follow(false);
   EXPECT_EQ(a.weight(), 0.0);
 }
@@ -77,6 +77,8 @@ TEST(LockApproach, OutsideLockingTheModesSetpointPassesThrough) {
 TEST(LockApproach, TheFedForwardStatorAccelerationIsFreeOfGravityAndBias) {
   LockApproach a(LockApproachConfig{}, kTs);
   a.on_locked();
+  for (int i = 0; i < steps(2.0); ++i) a.follow(true);  // following fully: what passes is fed forward whole
+  ASSERT_EQ(a.weight(), 1.0);
   for (int i = 0; i < steps(10.0); ++i) a.observe_stator(core::Vec3(0.02, 0.0, 9.81));
   EXPECT_LT(a.feed_forward(8.0).norm(), 1e-9);
 }
@@ -84,6 +86,8 @@ TEST(LockApproach, TheFedForwardStatorAccelerationIsFreeOfGravityAndBias) {
 TEST(LockApproach, AThreeHertzStatorAccelerationPassesAlmostWhole) {
   LockApproach a(LockApproachConfig{}, kTs);
   a.on_locked();
+  for (int i = 0; i < steps(2.0); ++i) a.follow(true);
+  ASSERT_EQ(a.weight(), 1.0);
   double peak = 0.0;
   for (int i = 0; i < steps(20.0); ++i) {
     const double t = i * kTs;

@@ -8,11 +8,14 @@
 // stator at all: releasing the clamps would leave it with the stator's
 // velocity of that instant (52 mm/s at the paper's 0.1 g, 3 Hz worst case), a
 // 20 mm excursion into the stroke limit, and clamping would catch it
-// streaking past the centre. So the floater follows the stator (weight 1)
-// while clamped, in LEVITATE ("hold the centre" of the stator) and in
-// LOCKING, and floats inertially free of it (weight 0) in ISOLATE and
-// CALIBRATE; every change of target slews at 1/fade_s, so no mode change
-// kicks the floater.
+// streaking past the centre. So in LOCKING the floater is brought to follow
+// the stator (the weight slews from 0 to 1 over fade_s, so the change does
+// not kick it) before the clamps close. Every other mode flies free of the
+// stator (weight 0), and a lift-off starts free: following in LEVITATE too
+// (tried) left the floater carrying the stator's low-frequency motion into
+// ISOLATE, where the 2 s fade-out and the 0.4 Hz loops took seconds to
+// shed it (pose noise 20x the static figure 1 s after ISOLATE completed),
+// for no gain (a LEVITATE against the worst-case shake failed all the same).
 //
 // The stator acceleration fed forward is the accelerometer's reading through a
 // first-order high-pass (stator_highpass_hz): that removes gravity and the
@@ -41,7 +44,7 @@ class LockApproach {
   // Throws std::invalid_argument naming a non-positive or non-finite field.
   LockApproach(const LockApproachConfig& config, double period_s);
 
-  // Clamped: following fully, no return in progress. The state every cycle starts from.
+  // Clamped: not following, no return in progress. The state every cycle starts from.
   void on_locked();
   // One floating period in LOCKING (locking) or another floating mode. `setpoint` is the
   // mode's own setpoint; the result is the one to fly (the return ramp in LOCKING).

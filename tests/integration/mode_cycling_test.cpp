@@ -100,8 +100,10 @@ TEST(ModeCycling, LockAgainstTheWorstCaseShakeReturnsHoldsAndClamps) {
 
 // KNOWN OPEN (issue 13): a LEVITATE on the stator shaken at the worst case
 // still ends in "emergency lock: floater near the stroke limit", about 8 s
-// after lift-off (measured once, lock-step), although the floater is released
-// following the stator. Disabled so that CI stays meaningful; enable it when fixed.
+// after lift-off (measured once, lock-step, when the lift-off still followed
+// the stator; it now starts free of it and fails within 0.1 s in real time):
+// the release leaves the floater with the stator's speed of that instant.
+// Disabled so that CI stays meaningful; enable it when fixed.
 TEST(ModeCycling, DISABLED_LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergencyLock) {
   FlightSystemSpec spec;
   spec.domain = 49;
@@ -112,9 +114,9 @@ TEST(ModeCycling, DISABLED_LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergency
   step(s, msg::Mode::kIsolate, 1);
   wait_platform_time(s.probe, kOnsetS + 3.0, 120s);
   step(s, msg::Mode::kLocked, 1);
-  // Still shaking: LEVITATE lifts off following the stator without a kick.
-  // It cannot settle within 50 um of a stator moving 2.8 mm (it follows it to
-  // a few per cent), so it times out into the controlled lock, which clamps.
+  // Still shaking: what LEVITATE should do once the release is solved. It
+  // cannot settle within 50 um of a stator moving 2.8 mm, so it times out
+  // into the controlled lock, which clamps.
   const auto levitate = s.command(msg::Mode::kLevitate, 30s);
   EXPECT_EQ(levitate.final_stage, msg::AckStage::kFailed) << levitate.reason;
   EXPECT_NE(levitate.reason.find("lifted off: yes, settled: no"), std::string::npos) << levitate.reason;

@@ -146,7 +146,10 @@ TEST(FastConfinement, SharedMemoryNextToWhitelistedUdpIsAccepted) {
   auto sub = create_participant(with_profile(file, "mvip_shm_udp"));
   auto reader = sub->create_reader(topics::kCoilCurrents);
   auto writer = pub->create_writer(topics::kCoilCurrents);
+  // Best effort: a sample written before the reader has matched the writer
+  // is not delivered, so both sides must have matched.
   ASSERT_TRUE(writer->wait_for_readers(1, 5000ms));
+  ASSERT_TRUE(reader->wait_for_writers(1, 5000ms));
   msg::CoilCurrents sample{};
   sample.seq = 7;
   writer->write(sample);

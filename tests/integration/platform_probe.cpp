@@ -62,7 +62,7 @@ bool PlatformProbe::wait_for_health(const std::string& component, std::uint32_t 
     reports.clear();
     health_reader_->take_data(reports);
     for (const auto& r : reports) {
-      if (r.component_name == component && r.state == msg::ComponentState::kNominal && (r.fault_bits & fault_bits) == 0) {
+      if (r.component_name == component && r.state != msg::ComponentState::kFault && (r.fault_bits & fault_bits) == 0) {
         return true;
       }
     }

@@ -33,8 +33,10 @@ class PlatformProbe {
   // The next `frames` StateEstimates from now (consecutive sensor frames of
   // the platform's time), or fewer if `wall_bound` passes first.
   std::vector<msg::StateEstimate> collect_estimates(std::size_t frames, std::chrono::milliseconds wall_bound);
-  // Until `component`'s HealthStatus says NOMINAL with none of `fault_bits`
-  // set (e.g. health hearing the loop); false on timeout.
+  // Until `component`'s HealthStatus has none of `fault_bits` set and is not
+  // FAULT (e.g. health hearing the loop); false on timeout. DEGRADED counts:
+  // a loop that misses deadlines on a loaded machine is still heard, and
+  // health accepts LEVITATE then.
   bool wait_for_health(const std::string& component, std::uint32_t fault_bits, std::chrono::milliseconds timeout);
   // Every Event heard so far (the probe keeps them all).
   std::vector<msg::Event> events();

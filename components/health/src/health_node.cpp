@@ -243,7 +243,20 @@ void HealthNode::housekeeping(std::uint64_t now_ns) {
   health_.set_mode(manager_.mode());
   health_.set_coil_health(fdir.coil_health_mask);
   health_.set_faults(fdir.loop_idle_reason.empty() ? 0u : kFaultLoopNotHeard);
+  log_loop_heard(fdir.loop_idle_reason);
   health_.tick(now_ns);
+}
+
+// Whether health hears the loop decides whether LEVITATE is accepted; an
+// operator whose command is refused for it finds the cause in the log.
+void HealthNode::log_loop_heard(const std::string& idle_reason) {
+  if (last_idle_reason_ == idle_reason) return;
+  if (idle_reason.empty()) {
+    spdlog::info("{}: hears the flight loop", name_);
+  } else {
+    spdlog::info("{}: does not hear the flight loop: {}", name_, idle_reason);
+  }
+  last_idle_reason_ = idle_reason;
 }
 
 void HealthNode::publish(const std::vector<msg::CommandAck>& acks) {

@@ -128,6 +128,7 @@ class HealthNode : public runtime::Node {
   void publish(const std::vector<msg::CommandAck>& acks);
   void publish(msg::Event event);
   void publish_mode_state(std::uint64_t now_ns);
+  void log_loop_heard(const std::string& idle_reason);
 
   std::string name_;
   HealthOptions options_;
@@ -141,6 +142,7 @@ class HealthNode : public runtime::Node {
   std::uint64_t event_seq_ = 0;
   std::optional<msg::ModeState> last_published_;
   std::uint64_t last_mode_state_ns_ = 0;
+  std::optional<std::string> last_idle_reason_;  // what log_loop_heard last said
 
   std::unique_ptr<bus::Writer<msg::CommandAck>> ack_writer_;
   std::unique_ptr<bus::Writer<msg::ModeState>> mode_writer_;

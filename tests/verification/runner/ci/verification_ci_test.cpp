@@ -7,12 +7,25 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <thread>
 
 #include "mvip/runtime/child_process.hpp"
 
 namespace {
+
+// The lines of mvip-verify's log that say what went wrong (a failed run, a
+// bound that fails), so that the CI output names the cause.
+std::string failures_in(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("FAIL ", 0) == 0 || line.find("  FAILED: ") == 0) out += line + "\n";
+  }
+  return out;
+}
 
 // Runs the CI subset with the flight processes on `stack`, in its own
 // domains (base .. base+19) and its own output folder.
@@ -22,13 +35,15 @@ void run_ci_subset(const std::string& stack, const std::string& domain_base) {
   spec.argv = {MVIP_VERIFY_EXE, "--subset", "ci", "--dds", stack, "--out", out, "--work", out + "/work",
                "--domain-base", domain_base};
   spec.log_path = out + ".log";
+  std::remove(spec.log_path.c_str());  // the child appends; this run's lines only
   mvip::runtime::ChildProcess verify(spec);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(280);
   while (verify.running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(200));
   ASSERT_FALSE(verify.running()) << "mvip-verify --subset ci --dds " << stack << " did not finish within 280 s (log "
                                  << spec.log_path << ")";
   EXPECT_EQ(*verify.exit_status(), 0) << "a headline figure regressed past its bound: see " << spec.log_path << " and "
-                                      << out << "/results.md";
+                                      << out << "/results.md\n"
+                                      << failures_in(spec.log_path);
 }
 
 TEST(VerificationCi, HeadlineFiguresStayWithinTheirBoundsOnFastDds) { run_ci_subset("fast", "60"); }

@@ -46,8 +46,10 @@ constexpr const char* kDifferences =
     "1.2 mm, not the paper's 2 um. The paper does not give its circle's speed or say how its reference entered the "
     "loop; a reference feed-forward (the reference's acceleration times the inertia, plus the P and D terms on the "
     "reference) would remove the lag and is the next change to the control law, not made yet.\n\n"
-    "Lock-step runs are deterministic (the same numbers on every machine load); real-time runs depend on the "
-    "machine's load and are reported beside them.";
+    "Lock-step runs do not depend on the machine's speed: the plant waits for each frame's currents. The "
+    "ground's commands still arrive on the wall clock, so the platform time at which ISOLATE completes moves by "
+    "a few hundred ms from run to run and the figures by a few per cent (e.g. position noise 0.27-0.30 um); "
+    "real-time runs depend on the machine's load and are reported beside them.";
 
 }  // namespace
 
@@ -92,7 +94,7 @@ ReportBuilder results_report(const CampaignResult& result, const BoundVerdict& v
   r.paragraph(kDifferences);
   r.section("Runs and wall times");
   r.paragraph("Each run starts the six processes on its own DDS domain (60-79 in turn), commands LEVITATE and "
-              "ISOLATE (retried up to 3 times) and records every frame in-process. The machine is shared, so wall "
+              "ISOLATE once each and records every frame in-process. The machine is shared, so wall "
               "times are inflated by other work; lock-step results are not.");
   r.bullets(run_lines(result));
   return r;

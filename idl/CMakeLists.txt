@@ -31,10 +31,15 @@ foreach(idl ${MVIP_IDL_FILES})
     VERBATIM)
 endforeach()
 
-# fastddsgen starts a JVM (about 1 s): one call for every file.
+# fastddsgen starts a JVM (about 1 s): one call for every file. Its
+# preprocessed copies go to <tempdir>/<name>.idl.cc, by default in /tmp: two
+# build trees generating at once overwrite each other's, so each tree has its
+# own temporary directory.
+set(FAST_TMP ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
+file(MAKE_DIRECTORY ${FAST_TMP})
 add_custom_command(
   OUTPUT ${FAST_SOURCES}
-  COMMAND ${FASTDDSGEN} -cs -replace -d ${FAST_OUT} -I ${CMAKE_CURRENT_SOURCE_DIR} ${MVIP_IDL_FILES}
+  COMMAND ${FASTDDSGEN} -cs -replace -t ${FAST_TMP} -d ${FAST_OUT} -I ${CMAKE_CURRENT_SOURCE_DIR} ${MVIP_IDL_FILES}
   DEPENDS ${MVIP_IDL_FILES}
   COMMENT "fastddsgen ${MVIP_IDL_FILES}"
   VERBATIM)

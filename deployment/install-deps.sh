@@ -14,7 +14,9 @@ PACKAGES=(
   iceoryx
   # maths, config, CLI, logging, JSON, archive
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  nlohmann-json3-dev libsqlite3-dev sqlite3
+  nlohmann-json3-dev libsqlite3-dev sqlite3 zlib1g-dev
+  # ground web tooling (ground/web: npm packages pinned by its package-lock.json)
+  nodejs
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # verification and loop-benchmark plots (PNG), namespace tests, network checks
@@ -23,6 +25,26 @@ PACKAGES=(
   jq stress-ng
 )
 
+# The npm packages of ground/web, exactly as its package-lock.json pins them;
+# reinstalled only when the lock file is newer than the installed tree.
+install_npm_packages() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/../ground/web" && pwd)"
+  if ! command -v npm >/dev/null; then
+    echo "install-deps: nodejs has no npm; installing Debian's npm"
+    $SUDO apt-get install -y -qq --no-install-recommends npm
+  fi
+  if [ -f "$web/node_modules/.package-lock.json" ] && [ "$web/node_modules/.package-lock.json" -nt "$web/package-lock.json" ]; then
+    echo "install-deps: npm packages of ground/web present"
+    return
+  fi
+  echo "install-deps: npm ci in ground/web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -30,13 +52,11 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "install-deps: done"
 fi
-
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "install-deps: done"
+install_npm_packages

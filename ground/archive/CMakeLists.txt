@@ -20,11 +20,21 @@ endforeach()
 set(MVIP_ARCHIVE_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
 configure_file(idl_hashes.hpp.in ${MVIP_ARCHIVE_GEN}/mvip/archive/idl_hashes.hpp @ONLY)
 
+# The IDL text itself, for the schemas of an MCAP export (omgidl).
+set(MVIP_IDL_TEXT_ENTRIES "")
+foreach(idl ${MVIP_ARCHIVE_IDL_FILES})
+  get_filename_component(idl_name ${idl} NAME)
+  file(READ ${idl} idl_text)
+  string(APPEND MVIP_IDL_TEXT_ENTRIES "    {\"${idl_name}\", R\"mvipidl(${idl_text})mvipidl\"},\n")
+endforeach()
+configure_file(idl_texts.hpp.in ${MVIP_ARCHIVE_GEN}/mvip/archive/idl_texts.hpp @ONLY)
+
 file(GLOB MVIP_ARCHIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mvip_archive STATIC ${MVIP_ARCHIVE_SOURCES})
 target_include_directories(mvip_archive PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${MVIP_ARCHIVE_GEN})
+find_package(ZLIB REQUIRED)  # CRC-32 of MCAP exports
 target_link_libraries(mvip_archive PUBLIC mvip_runtime mvip_bus SQLite::SQLite3 nlohmann_json::nlohmann_json
-  Threads::Threads)
+  Threads::Threads PRIVATE ZLIB::ZLIB)
 
 foreach(tool record replay archive)
   add_executable(mvip-${tool} tools/${tool}_main.cpp)

@@ -9,6 +9,7 @@
 
 #include "mvip/archive/archive_reader.hpp"
 #include "mvip/archive/archive_writer.hpp"
+#include "mvip/archive/mcap_export.hpp"
 #include "mvip/archive/record_queue.hpp"
 #include "mvip/bus/cdr.hpp"
 
@@ -111,6 +112,27 @@ void BM_ReplayReadAndDecode(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_ReplayReadAndDecode)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
+// mvip-archive export --mcap: archive bytes read per second (SQLite file
+// size / time), the figure issue #16 sets a target for (>= 100 MB/s).
+void BM_ExportMcap(benchmark::State& state) {
+  const auto path = bench_file("export");
+  const auto mcap = bench_file("export_mcap");
+  {
+    ArchiveWriter writer(path, {"bench", "none", 0});
+    const auto id = writer.topic_id(bus::topics::kSensorFrame.spec);
+    for (std::int64_t i = 1; i <= state.range(0); ++i) writer.append(sensor_record(id, i));
+    writer.close(0);
+  }
+  const auto archive_bytes = static_cast<std::int64_t>(std::filesystem::file_size(path));
+  ArchiveReader reader(path);
+  for (auto _ : state) export_mcap(reader, mcap);
+  state.SetBytesProcessed(state.iterations() * archive_bytes);
+  state.counters["archive_MB"] = static_cast<double>(archive_bytes) / 1e6;
+  std::filesystem::remove(path);
+  std::filesystem::remove(mcap);
+}
+BENCHMARK(BM_ExportMcap)->Arg(200'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace mvip::archive

@@ -5,7 +5,14 @@
 # never run at the same time as each other.
 mvip_add_test(NAME mvip_archive_tests
   SOURCES archive_file_test.cpp inspect_test.cpp replay_record_logic_test.cpp recorder_on_bus_test.cpp
+    mcap_export_test.cpp
   LIBS mvip_archive mvip_interop_fixtures LABELS unit TIMEOUT 60)
+# The MCAP export is read back with the reference reader and Foxglove's
+# deserializer on Node.js (npm packages of ground/web, installed by
+# deployment/install-deps.sh).
+find_program(MVIP_NODE_EXE node REQUIRED)
+target_compile_definitions(mvip_archive_tests PRIVATE MVIP_NODE="${MVIP_NODE_EXE}"
+  MVIP_MCAP_DUMP="${PROJECT_SOURCE_DIR}/ground/web/tools/mcap-dump.mjs")
 
 # Byte equality with Fast DDS's generated serializer: needs the generated
 # types and the backend's copies (components/bus/fastdds/fast_wire.hpp).

@@ -7,17 +7,23 @@
 # history, LOCK. Every process stops by itself (--run-for) and is killed on
 # exit whatever happens.
 #
-#   deployment/demo.sh BUILD_DIR [--dds fast|cyclone|mixed] [--watch S]
+# --web [S]: instead of the scripted commands, the web console
+# (`mvip-ground serve`, Open MCT) for S seconds (default 600): open the URL it
+# prints and command from the browser's command panel.
+#
+#   deployment/demo.sh BUILD_DIR [--dds fast|cyclone|mixed] [--watch S] [--web [S]]
 set -euo pipefail
 
 BUILD="${1:?usage: demo.sh BUILD_DIR [--dds fast|cyclone|mixed] [--watch S]}"
 shift
 STACK=fast
 WATCH_S=12
+WEB_S=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --dds) STACK="$2"; shift 2 ;;
     --watch) WATCH_S="$2"; shift 2 ;;
+    --web) if [[ "${2:-}" =~ ^[0-9]+$ ]]; then WEB_S="$2"; shift 2; else WEB_S=600; shift; fi ;;
     *) echo "demo: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -26,6 +32,7 @@ case "$STACK" in fast|cyclone|mixed) ;; *) echo "demo: --dds must be fast, cyclo
 DOMAIN="${MVIP_DDS_DOMAIN:-0}"
 LOGS="$(mktemp -d /tmp/mvip-demo.XXXXXX)"
 RUN_FOR=$((WATCH_S + 90))
+[ "$WEB_S" -eq 0 ] || RUN_FOR=$((WEB_S + 10))
 PIDS=()
 
 cleanup() {
@@ -52,6 +59,12 @@ echo "Starting the flight processes on loopback, domain $DOMAIN ($STACK: $DESCRI
   --build-dir "$BUILD" >"$LOGS/launcher.log" 2>&1 &
 PIDS+=($!)
 sleep 3
+
+if [ "$WEB_S" -gt 0 ]; then
+  echo "The web console runs for $WEB_S s (Ctrl-C ends the demo); open the URL it prints:"
+  ground serve --duration "$WEB_S"
+  exit 0
+fi
 
 ground status
 ground mode levitate

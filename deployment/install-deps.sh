@@ -15,8 +15,10 @@ PACKAGES=(
   # maths, config, CLI, logging, JSON, archive
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libsqlite3-dev sqlite3 zlib1g-dev
-  # ground web tooling (ground/web: npm packages pinned by its package-lock.json)
-  nodejs
+  # the web console (ground/web): its server (Boost.Beast), Node.js for the npm
+  # packages pinned by ground/web/package-lock.json, the browser its tests drive,
+  # curl for the server's HTTP tests
+  libboost-dev nodejs chromium curl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # verification and loop-benchmark plots (PNG), namespace tests, network checks

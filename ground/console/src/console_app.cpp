@@ -10,11 +10,18 @@
 #include "mvip/ground/command_client.hpp"
 #include "mvip/ground/console_commands.hpp"
 #include "mvip/ground/mode_command.hpp"
+#include "mvip/ground/web/web_console.hpp"
 #include "mvip/health/mode_manager_config.hpp"
 #include "mvip/runtime/component_options.hpp"
 
 namespace mvip::ground {
 namespace {
+
+web::WebConsoleOptions serve_defaults() {
+  web::WebConsoleOptions o;
+  o.web_root = MVIP_WEB_ROOT;  // ground/web of the source tree
+  return o;
+}
 
 struct Options {
   runtime::CommonOptions common;
@@ -24,6 +31,7 @@ struct Options {
   StatusArgs status;
   WatchArgs watch;
   HistoryArgs history;
+  web::WebConsoleOptions serve = serve_defaults();
 };
 
 CLI::App* add_subcommand(CLI::App& app, Options& o, const std::string& name, const std::string& what) {
@@ -31,6 +39,16 @@ CLI::App* add_subcommand(CLI::App& app, Options& o, const std::string& name, con
   runtime::add_common_options(*sub, o.common, "console");
   sub->add_option("--partition", o.partition, "DDS partition to join (default: none)");
   return sub;
+}
+
+void add_serve(CLI::App& app, Options& o) {
+  auto* serve = add_subcommand(app, o, "serve", "the web console (Open MCT): live and historical plots, limits, command panel");
+  serve->add_option("--address", o.serve.address, "listen on this IP address (loopback unless told otherwise)")->capture_default_str();
+  serve->add_option("--port", o.serve.port, "TCP port (0: any free one, printed)")->check(CLI::Range(0, 65535))->capture_default_str();
+  serve->add_option("--archive", o.serve.archive, "show this recording (mvip-record) instead of the bus; commanding off");
+  serve->add_option("--history", o.serve.history_s, "live history kept per point, s")->check(CLI::Range(1.0, 86400.0))->capture_default_str();
+  serve->add_option("--duration", o.serve.duration_s, "stop after this long, s (0: until Ctrl-C)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  serve->add_option("--web-root", o.serve.web_root, "folder with app/ and node_modules/openmct")->capture_default_str();
 }
 
 void add_subcommands(CLI::App& app, Options& o) {
@@ -56,6 +74,7 @@ void add_subcommands(CLI::App& app, Options& o) {
   history->add_option("--archive", o.history.archive, "print every stage recorded in this archive (mvip-record) instead of listening");
   history->add_option("--listen", o.history.listen_s, "listen this long before printing, s")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  add_serve(app, o);
 }
 
 // CLI11 would only say "A subcommand is required"; name the valid ones.
@@ -77,6 +96,7 @@ int dispatch(const CLI::App& app, const Options& o, std::ostream& out, std::ostr
     return kExitOk;
   }
   const auto platform = core::load_platform_config(o.common.platform_file);
+  if (app.got_subcommand("serve") && !o.serve.archive.empty()) return web::run_web_console(nullptr, platform, o.serve, out, err);
   auto config = runtime::participant_config(o.common);
   if (!o.partition.empty()) config.partitions = {o.partition};
   auto participant = bus::create_participant(config);
@@ -84,6 +104,7 @@ int dispatch(const CLI::App& app, const Options& o, std::ostream& out, std::ostr
   if (app.got_subcommand("ack-fault")) return run_ack_fault(*participant, o.ack_fault, out, err);
   if (app.got_subcommand("status")) return run_status(*participant, o.status, out, err);
   if (app.got_subcommand("watch")) return run_watch(*participant, platform, o.watch, out, err);
+  if (app.got_subcommand("serve")) return web::run_web_console(participant.get(), platform, o.serve, out, err);
   return run_history(*participant, o.history, out, err);
 }
 

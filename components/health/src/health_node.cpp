@@ -243,20 +243,30 @@ void HealthNode::housekeeping(std::uint64_t now_ns) {
   health_.set_mode(manager_.mode());
   health_.set_coil_health(fdir.coil_health_mask);
   health_.set_faults(fdir.loop_idle_reason.empty() ? 0u : kFaultLoopNotHeard);
-  log_loop_heard(fdir.loop_idle_reason);
+  log_loop_heard(fdir.loop_idle_reason, now_ns);
   health_.tick(now_ns);
 }
 
 // Whether health hears the loop decides whether LEVITATE is accepted; an
-// operator whose command is refused for it finds the cause in the log.
-void HealthNode::log_loop_heard(const std::string& idle_reason) {
-  if (last_idle_reason_ == idle_reason) return;
-  if (idle_reason.empty()) {
-    spdlog::info("{}: hears the flight loop", name_);
+// operator whose command is refused for it finds the cause in the log. On a
+// loaded machine the answer can flip every few tens of ms: one line per
+// second at most, with the flips in between counted.
+void HealthNode::log_loop_heard(const std::string& idle_reason, std::uint64_t now_ns) {
+  const bool heard = idle_reason.empty();
+  if (last_heard_ != heard) ++unlogged_flips_;
+  last_heard_ = heard;
+  if (logged_heard_ == heard) return;  // already said
+  if (last_heard_log_ns_ && now_ns - *last_heard_log_ns_ < 1'000'000'000) return;  // said later
+  const std::string flips =
+      unlogged_flips_ > 1 ? " (" + std::to_string(unlogged_flips_) + " changes since the last line)" : "";
+  if (heard) {
+    spdlog::info("{}: hears the flight loop{}", name_, flips);
   } else {
-    spdlog::info("{}: does not hear the flight loop: {}", name_, idle_reason);
+    spdlog::info("{}: does not hear the flight loop: {}{}", name_, idle_reason, flips);
   }
-  last_idle_reason_ = idle_reason;
+  logged_heard_ = heard;
+  last_heard_log_ns_ = now_ns;
+  unlogged_flips_ = 0;
 }
 
 void HealthNode::publish(const std::vector<msg::CommandAck>& acks) {

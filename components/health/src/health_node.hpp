@@ -128,7 +128,7 @@ class HealthNode : public runtime::Node {
   void publish(const std::vector<msg::CommandAck>& acks);
   void publish(msg::Event event);
   void publish_mode_state(std::uint64_t now_ns);
-  void log_loop_heard(const std::string& idle_reason);
+  void log_loop_heard(const std::string& idle_reason, std::uint64_t now_ns);
 
   std::string name_;
   HealthOptions options_;
@@ -142,7 +142,9 @@ class HealthNode : public runtime::Node {
   std::uint64_t event_seq_ = 0;
   std::optional<msg::ModeState> last_published_;
   std::uint64_t last_mode_state_ns_ = 0;
-  std::optional<std::string> last_idle_reason_;  // what log_loop_heard last said
+  std::optional<bool> last_heard_, logged_heard_;  // log_loop_heard: now, and as last logged
+  std::optional<std::uint64_t> last_heard_log_ns_;
+  int unlogged_flips_ = 0;
 
   std::unique_ptr<bus::Writer<msg::CommandAck>> ack_writer_;
   std::unique_ptr<bus::Writer<msg::ModeState>> mode_writer_;

@@ -56,11 +56,7 @@ try {
       "--disable-sync", "--no-first-run", "--disable-default-apps", "--window-size=1400,900"],
   });
   const dds = ["--dds", "fast", "--domain", domain];
-  start("flight system", `${build}/deployment/launcher/mvip-launch`,
-    [`${source}/deployment/sim-single-host.yaml`, "--domain", domain, "--run-for", "75", "--run-dir", `${out}/run`]);
-  start("recorder", `${build}/ground/archive/mvip-record`,
-    [...dds, "--topics", "platform_telemetry,mode_state,health_status,command_ack,event", "--duration", "70", "-o", `${out}/recording.mvip`]);
-  const live = start("web console", `${build}/ground/console/mvip-ground`, ["serve", ...dds, "--port", "0", "--duration", "70"]);
+  const live = start("web console", `${build}/ground/console/mvip-ground`, ["serve", ...dds, "--port", "0", "--duration", "100"]);
   const url = await urlOf(live, 20);
   step(`serving ${url}`);
 
@@ -69,8 +65,14 @@ try {
   await page.setViewport({ width: 1400, height: 900 });
   page.on("pageerror", (e) => step(`page error: ${e.message}`));
 
+  // The page boots before the flight system starts, as an operator's would,
+  // and then hears it come up.
   await page.goto(`${url}#/browse/mvip.taxonomy:spacecraft/mvip.taxonomy:command-panel`);
   await page.waitForSelector('button[data-command="LEVITATE"]', { timeout: 30000 });
+  start("flight system", `${build}/deployment/launcher/mvip-launch`,
+    [`${source}/deployment/sim-single-host.yaml`, "--domain", domain, "--run-for", "90", "--run-dir", `${out}/run`]);
+  start("recorder", `${build}/ground/archive/mvip-record`,
+    [...dds, "--topics", "platform_telemetry,mode_state,health_status,command_ack,event", "--duration", "85", "-o", `${out}/recording.mvip`]);
   await page.waitForSelector('.mvip-mode[data-mode="LOCKED"]', { timeout: 30000 });
   // Health accepts LEVITATE once it hears the loop (fault bit 0 clear).
   await page.waitForFunction(() => {

@@ -4,7 +4,8 @@
 // off like the first. LOCK returns the floater to the centre and clamps it only
 // inside the capture window, also against the stator shaken at the worst case
 // (0.1 g at 3 Hz), where the floater is inertially still and 2.8 mm off centre
-// when LOCK arrives; a LEVITATE there lifts off without touching anything.
+// when LOCK arrives; a LEVITATE there lifts off without touching anything or
+// nearing the stroke limit (on Fast DDS and on Cyclone DDS).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,15 +99,21 @@ TEST(ModeCycling, LockAgainstTheWorstCaseShakeReturnsHoldsAndClamps) {
   EXPECT_EQ(s.system.not_running(), "") << s.system.logs();
 }
 
-// KNOWN OPEN (issue 13): a LEVITATE on the stator shaken at the worst case
-// still ends in "emergency lock: floater near the stroke limit", about 8 s
-// after lift-off (measured once, lock-step, when the lift-off still followed
-// the stator; it now starts free of it and fails within 0.1 s in real time):
-// the release leaves the floater with the stator's speed of that instant.
-// Disabled so that CI stays meaningful; enable it when fixed.
-TEST(ModeCycling, DISABLED_LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergencyLock) {
+// LEVITATE after a LOCK while the stator still shakes at the worst case
+// (2.76 mm, 52 mm/s at 3 Hz): the floater is released following the stator
+// and fades that out over 3 s, so it leaves the clamps without touching
+// anything and without nearing the stroke limit (the swing relative to the
+// stator grows smoothly to ~2.99 mm, against the 4 mm guard; an abrupt
+// release went past it within 0.1 s). It cannot settle within 50 um of a
+// stator moving 2.8 mm, so LEVITATE times out into the controlled lock, which
+// clamps. On both stacks: the release is a race between the plant and control
+// hearing the same ModeState.
+class ModeCyclingShaken : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ModeCyclingShaken, LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergencyLock) {
   FlightSystemSpec spec;
-  spec.domain = 49;
+  spec.default_stack = GetParam();
+  spec.domain = spec.default_stack == "fast" ? 50 : 51;
   spec.plant_args = {"--excitation", "worst-case:x@" + std::to_string(kOnsetS)};
   RunningSystem s(spec);
   ASSERT_TRUE(ready(s));
@@ -114,16 +121,20 @@ TEST(ModeCycling, DISABLED_LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergency
   step(s, msg::Mode::kIsolate, 1);
   wait_platform_time(s.probe, kOnsetS + 3.0, 120s);
   step(s, msg::Mode::kLocked, 1);
-  // Still shaking: what LEVITATE should do once the release is solved. It
-  // cannot settle within 50 um of a stator moving 2.8 mm, so it times out
-  // into the controlled lock, which clamps.
+  ASSERT_FALSE(::testing::Test::HasFailure());
+
   const auto levitate = s.command(msg::Mode::kLevitate, 30s);
   EXPECT_EQ(levitate.final_stage, msg::AckStage::kFailed) << levitate.reason;
   EXPECT_NE(levitate.reason.find("lifted off: yes, settled: no"), std::string::npos) << levitate.reason;
+  EXPECT_NE(levitate.reason.find("lift-off following faded: yes"), std::string::npos) << levitate.reason;
   EXPECT_TRUE(s.probe.wait_for_mode(msg::Mode::kLocked, 20s)) << "the uncommanded LOCKING did not clamp\n"
                                                                << s.system.logs();
   expect_no_fault_events(s);
+  EXPECT_EQ(s.system.not_running(), "") << s.system.logs();
 }
+
+INSTANTIATE_TEST_SUITE_P(Stacks, ModeCyclingShaken, ::testing::Values("fast", "cyclone"),
+                         [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace mvip::integration

@@ -152,7 +152,7 @@ StepOutcome ControlLaw::step(const msg::StateEstimate& estimate, std::uint64_t n
     const bool locking = mode_ == Mode::kLocking;
     const core::Pose reference = approach_.setpoint(locking, setpoint_at(frame_ns));
     core::Vec6 virtual_wrench = controller_.step(reference, measured, accel);
-    approach_.follow(locking);  // free of the stator in LEVITATE, ISOLATE, CALIBRATE
+    approach_.follow(locking);  // a lift-off's following fades out; LOCKING's fades in
     virtual_wrench.head<3>() += approach_.feed_forward(mass_kg_);
     wrench = linearisation_.command_wrench(virtual_wrench, estimate.pose, estimate.velocity);
     if (sweeping_) wrench += excitation_.at(calibration_time_s(frame_ns));  // in the WrenchCommand: the RLS regressor sees it

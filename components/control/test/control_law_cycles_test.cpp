@@ -1,9 +1,9 @@
 // Mode cycling in the control law: every locked step clears the running state
 // (loops, setpoint program, sweep, stator following), so a LEVITATE after any
 // number of LEVITATE / ISOLATE / CALIBRATE / LOCKING cycles commands exactly
-// what the first did; the rectification, calibration data, is kept. Only in
-// LOCKING does the floater follow a moving stator (LockApproach); it lifts
-// off, levitates and isolates free of it.
+// what the first did; the rectification, calibration data, is kept. A
+// lift-off starts following the stator and fades that out over 3 s; LOCKING
+// fades it back in (LockApproach); ISOLATE flies free of the stator.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,18 +91,33 @@ TEST(ControlLawCycles, AnAppliedRectificationIsKeptAcrossCycles) {
   EXPECT_TRUE(d.law.controller().rectification().isApprox(r.rectification));
 }
 
-TEST(ControlLawCycles, LevitateAndIsolateFlyFreeOfAShakenStator) {
+TEST(ControlLawCycles, ALiftOffFollowsTheShakenStatorThenFadesOutBeforeIsolate) {
   Driver d;
   d.run(Mode::kLocked, 20250);  // 10 s clamped on the shaken stator
-  d.run(Mode::kLevitate, 4000);
-  EXPECT_EQ(d.law.approach().weight(), 0.0) << "LEVITATE: no stator feed-forward to carry into ISOLATE";
+  d.run(Mode::kLevitate, 1);
+  EXPECT_GT(d.law.approach().weight(), 0.999) << "released following the stator";
+  d.run(Mode::kLevitate, 5999);
+  EXPECT_EQ(d.law.approach().weight(), 0.0) << "3 s later free of it";
   d.run(Mode::kIsolate, 2000);
   EXPECT_EQ(d.law.approach().weight(), 0.0) << "isolating: inertially free of the stator";
 }
 
+TEST(ControlLawCycles, TheLiftOffFeedsTheStatorAccelerationForward) {
+  Driver with_shake, quiet;
+  quiet.shaking = false;
+  with_shake.run(Mode::kLocked, 20250);
+  quiet.run(Mode::kLocked, 20250);  // same estimates but the stator's
+  const core::Vec6 a = with_shake.run(Mode::kLevitate, 1).back();
+  const core::Vec6 b = quiet.run(Mode::kLevitate, 1).back();
+  // busy_estimate(20250): the stator at 0.5 sin(2 pi 3 t), t = 0.125 s (the 0.01 Hz
+  // high-pass passes it almost whole); the floater is 8 kg: m * a_stator, whole.
+  const double expected = 8.0 * 0.5 * std::sin(2 * std::numbers::pi * 3 * 0.125);
+  EXPECT_NEAR(a(0) - b(0), expected, std::abs(expected) * 0.02);
+}
+
 TEST(ControlLawCycles, LockingFadesTheStatorFollowingBackIn) {
   Driver d;
-  d.run(Mode::kLevitate, 100);
+  d.run(Mode::kLevitate, 6000);  // the lift-off's following faded out
   d.run(Mode::kIsolate, 5000);
   ASSERT_EQ(d.law.approach().weight(), 0.0);
   d.run(Mode::kLocking, 2000);

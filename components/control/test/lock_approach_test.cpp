@@ -1,10 +1,14 @@
-// LockApproach: the stator-following weight slews between 0 (lift-off,
-// LEVITATE, ISOLATE, CALIBRATE) and 1 (LOCKING) over the fade time, the LOCKING setpoint returns to the centre at the
-// configured rates, and the fed-forward stator acceleration is DC-free.
+// LockApproach: a lift-off from a moving stator (> 2 mm/s) starts following
+// it (weight 1), from a quiet one free of it, and fades the following out
+// over the lift-off fade (3 s) in every mode but LOCKING; LOCKING
+// fades it back in over 2 s; the weight is a raised cosine of the progress.
+// The LOCKING setpoint returns to the centre at the configured rates, and the
+// fed-forward stator acceleration is DC-free.
 #include "mvip/control/lock_approach.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -16,24 +20,72 @@ constexpr double kTs = 1.0 / 2000.0;
 
 int steps(double seconds) { return static_cast<int>(std::lround(seconds / kTs)); }
 
-TEST(LockApproach, StartsFreeOfTheStatorAndFadesInOverTheFadeTimeWhileLocking) {
+double raised_cosine(double progress) { return 0.5 - 0.5 * std::cos(std::numbers::pi * progress); }
+
+// `seconds` of a stator shaken along x at 3 Hz with `accel` m/s^2 amplitude
+// (worst case 0.98: 52 mm/s), as the clamped floater sees it, then clamped.
+void clamped_on_a_shaken_stator(LockApproach& a, double accel, double seconds = 3.0) {
+  for (int i = 0; i < steps(seconds); ++i) {
+    a.observe_stator(core::Vec3(accel * std::sin(2 * std::numbers::pi * 3.0 * i * kTs), 0.0, 0.0));
+    a.on_locked();
+  }
+}
+
+TEST(LockApproach, ALiftOffFromAShakenStatorStartsFollowingItAndFadesOutOverTheLiftOffFade) {
   LockApproach a(LockApproachConfig{}, kTs);
-  a.on_locked();
-  EXPECT_EQ(a.weight(), 0.0) << "a lift-off starts free of the stator";
-  for (int i = 0; i < steps(1.0); ++i) a.follow(true);
-  EXPECT_NEAR(a.weight(), 0.5, 1e-9) << "half way through the 2 s fade";
-  for (int i = 0; i < steps(1.0); ++i) a.follow(false);
-  EXPECT_NEAR(a.weight(), 0.0, 1e-9) << "and out again at the same rate";
+  clamped_on_a_shaken_stator(a, 0.98);
+  EXPECT_GT(a.stator_speed_peak(), 0.045) << "about 52 mm/s";
+  EXPECT_EQ(a.weight(), 1.0) << "released moving with the stator, as the clamps held it";
+  for (int i = 0; i < steps(0.75); ++i) a.follow(false);
+  EXPECT_NEAR(a.weight(), raised_cosine(0.75), 1e-9) << "a quarter of the 3 s fade";
+  for (int i = 0; i < steps(0.75); ++i) a.follow(false);
+  EXPECT_NEAR(a.weight(), 0.5, 1e-9) << "half way";
+  for (int i = 0; i < steps(1.5); ++i) a.follow(false);
+  EXPECT_EQ(a.weight(), 0.0) << "free of the stator after 3 s";
   for (int i = 0; i < 100; ++i) a.follow(false);
   EXPECT_EQ(a.weight(), 0.0);
 }
 
-TEST(LockApproach, FollowingFadesBackInAndNeverBeyondOne) {
+TEST(LockApproach, ALiftOffFromAQuietStatorStartsFreeOfIt) {
+  // 0.02 m/s^2 at 3 Hz is 1.1 mm/s, below the 2 mm/s worth following: the
+  // release costs ~0.3 mm, and following would feed accelerometer noise forward.
   LockApproach a(LockApproachConfig{}, kTs);
-  a.on_locked();
+  clamped_on_a_shaken_stator(a, 0.02);
+  EXPECT_LT(a.stator_speed_peak(), 2e-3);
+  EXPECT_EQ(a.weight(), 0.0);
+  clamped_on_a_shaken_stator(a, 0.1);  // 5.3 mm/s
+  EXPECT_EQ(a.weight(), 1.0);
+  clamped_on_a_shaken_stator(a, 0.0, 10.0);  // the shake stopped: the peak decays over its 1 s window
+  EXPECT_EQ(a.weight(), 0.0);
+}
+
+TEST(LockApproach, TheWeightMovesSmoothlyWithNoStepAtEitherEnd) {
+  LockApproach a(LockApproachConfig{}, kTs);
+  clamped_on_a_shaken_stator(a, 0.98);
+  double last = a.weight(), largest_step = 0.0, first_step = -1.0;
+  for (int i = 0; i < steps(3.0); ++i) {
+    const double w = a.follow(false);
+    if (first_step < 0.0) first_step = last - w;
+    largest_step = std::max(largest_step, last - w);
+    ASSERT_LE(w, last) << "a fade-out never turns back";
+    last = w;
+  }
+  // A linear 3 s ramp moves 1/6000 per period throughout; the raised cosine
+  // moves pi/2 times that at most, in the middle, and almost nothing at the ends.
+  EXPECT_NEAR(largest_step, std::numbers::pi / 2.0 / 6000.0, 1e-7);
+  EXPECT_LT(first_step, 1e-6);
+  EXPECT_LT(last, 1e-12);
+}
+
+TEST(LockApproach, LockingFadesTheFollowingBackInOverTheFadeTimeAndNeverBeyondOne) {
+  LockApproach a(LockApproachConfig{}, kTs);
+  clamped_on_a_shaken_stator(a, 0.98);
   for (int i = 0; i < steps(3.0); ++i) a.follow(false);
+  ASSERT_EQ(a.weight(), 0.0);
   for (int i = 0; i < steps(0.5); ++i) a.follow(true);
-  EXPECT_NEAR(a.weight(), 0.25, 1e-9);
+  EXPECT_NEAR(a.weight(), raised_cosine(0.25), 1e-9) << "a quarter of the 2 s fade-in";
+  for (int i = 0; i < steps(0.5); ++i) a.follow(true);
+  EXPECT_NEAR(a.weight(), 0.5, 1e-9);
   for (int i = 0; i < steps(3.0); ++i) a.follow(true);
   EXPECT_EQ(a.weight(), 1.0);
 }
@@ -76,7 +128,6 @@ TEST(LockApproach, OutsideLockingTheModesSetpointPassesThrough) {
 
 TEST(LockApproach, TheFedForwardStatorAccelerationIsFreeOfGravityAndBias) {
   LockApproach a(LockApproachConfig{}, kTs);
-  a.on_locked();
   for (int i = 0; i < steps(2.0); ++i) a.follow(true);  // following fully: what passes is fed forward whole
   ASSERT_EQ(a.weight(), 1.0);
   for (int i = 0; i < steps(10.0); ++i) a.observe_stator(core::Vec3(0.02, 0.0, 9.81));
@@ -85,7 +136,6 @@ TEST(LockApproach, TheFedForwardStatorAccelerationIsFreeOfGravityAndBias) {
 
 TEST(LockApproach, AThreeHertzStatorAccelerationPassesAlmostWhole) {
   LockApproach a(LockApproachConfig{}, kTs);
-  a.on_locked();
   for (int i = 0; i < steps(2.0); ++i) a.follow(true);
   ASSERT_EQ(a.weight(), 1.0);
   double peak = 0.0;
@@ -98,7 +148,8 @@ TEST(LockApproach, AThreeHertzStatorAccelerationPassesAlmostWhole) {
 }
 
 TEST(LockApproach, BadConfigIsRefused) {
-  for (auto bad : {&LockApproachConfig::fade_s, &LockApproachConfig::return_speed_mps,
+  for (auto bad : {&LockApproachConfig::fade_s, &LockApproachConfig::lift_off_fade_s, &LockApproachConfig::lift_off_follow_above_mps,
+                   &LockApproachConfig::stator_velocity_window_s, &LockApproachConfig::return_speed_mps,
                    &LockApproachConfig::return_rate_radps, &LockApproachConfig::stator_highpass_hz}) {
     LockApproachConfig c;
     c.*bad = 0.0;

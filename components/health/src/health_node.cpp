@@ -86,6 +86,7 @@ PlatformObservation build_observation(const ObservationInputs& in, const FdirAss
     o.pose = in.estimate->pose;
     o.velocity = in.estimate->velocity;
   }
+  if (in.estimate) o.platform_s = static_cast<double>(in.estimate->sensor_seq) / in.loop_rate_hz;
   o.clamped = in.plant.clamps_engaged.value_or(is_clamped_mode(in.mode));
   o.coils_off = in.plant.coils_off.value_or(!in.currents || in.currents->current.isZero(0.0));
   o.lifted_off = !o.clamped && is_floating(in.mode) && o.estimate_valid && in.plant.lifted_off.value_or(true);
@@ -153,6 +154,7 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       wrench_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommandMonitor)),
       currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrentsMonitor)),
       calibration_reader_(ctx.participant.create_reader(bus::topics::kCalibrationResult)) {
+  inputs_.loop_rate_hz = ctx.platform.control.loop_rate_hz;
   if (!(options.startup_grace_s >= 0.0) || !(options.mode_state_period_s > 0.0)) {
     throw std::invalid_argument("HealthOptions: startup_grace_s must be >= 0 and mode_state_period_s > 0");
   }

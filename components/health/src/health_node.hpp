@@ -69,6 +69,7 @@ class CalibrationRunTracker {
 // The latest bus inputs the observation is made from.
 struct ObservationInputs {
   msg::Mode mode = msg::Mode::kLocked;                 // the mode manager's mode
+  double loop_rate_hz = 2000.0;                        // sensor frames per second: the platform's clock
   std::optional<msg::StateEstimate> estimate;
   std::optional<msg::WrenchCommand> wrench;
   std::optional<msg::CoilCurrents> currents;
@@ -79,6 +80,7 @@ struct ObservationInputs {
 
 // PlatformObservation from the inputs and the FDIR assessment:
 //   estimate_valid: an estimate with all six PSD bits valid and finite values;
+//   platform_s: the estimate's sensor_seq / loop_rate_hz (with any estimate);
 //   clamped: the plant's "clamps=" if it says, else the mode (LOCKED, EMERGENCY_LOCKED);
 //   coils_off: the plant's "coils=" if it says, else every latest current exactly 0
 //     (no CoilCurrents heard: off);

@@ -25,6 +25,7 @@ const ModeManagerConfig& validated(const ModeManagerConfig& c) {
   if (!(c.settled.hold_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.hold_s must be >= 0");
   if (!(c.settled.exit_factor >= 1.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_factor must be >= 1");
   if (!(c.settled.exit_persist_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_persist_s must be >= 0");
+  if (!(c.lift_off_follow_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: lift_off_follow_s must be >= 0");
   const auto& t = c.timeouts;
   for (auto [v, name] : {std::pair{t.levitate_s, "timeouts.levitate_s"}, {t.isolate_s, "timeouts.isolate_s"},
                          {t.calibrate_s, "timeouts.calibrate_s"}, {t.lock_s, "timeouts.lock_s"}}) {
@@ -47,11 +48,30 @@ ModeManager::ModeManager(ModeManagerConfig config, std::uint64_t start_ns)
 std::vector<msg::CommandAck> ModeManager::update(const PlatformObservation& obs, std::uint64_t now_ns) {
   last_obs_ = obs;
   if (!obs.fault_active) fault_cleared_ = true;
+  track_lift_off(obs, now_ns);
   settle_.observe(obs, now_ns);
   std::vector<msg::CommandAck> acks;
   check_goal(now_ns, acks);
   check_deadline(now_ns, acks);
   return acks;
+}
+
+// The lift-off's stator following (control) has faded out once the floater
+// has been lifted off lift_off_follow_s of platform time; a settle hold begun while it still
+// followed proves nothing about the free floater, so it restarts then.
+void ModeManager::track_lift_off(const PlatformObservation& obs, std::uint64_t now_ns) {
+  if (!obs.lifted_off) {
+    lifted_off_since_s_.reset();
+    following_faded_ = false;
+    return;
+  }
+  // The platform's clock (frames) when the observation has it, else health's own.
+  const double now_s = obs.platform_s >= 0.0 ? obs.platform_s : static_cast<double>(now_ns) * 1e-9;
+  if (!lifted_off_since_s_ || now_s < *lifted_off_since_s_) lifted_off_since_s_ = now_s;
+  if (!following_faded_ && now_s - *lifted_off_since_s_ >= config_.lift_off_follow_s) {
+    following_faded_ = true;
+    settle_.reset();
+  }
 }
 
 void ModeManager::check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>& acks) {
@@ -68,7 +88,7 @@ void ModeManager::check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>&
       if (o.clamped && o.coils_off) acks.push_back(finish(AckStage::kCompleted, now_ns));
       break;
     case Mode::kLevitate:  // LEVITATE, or a converged CALIBRATE handing back (below)
-      if (o.lifted_off && settle_.settled()) acks.push_back(finish(AckStage::kCompleted, now_ns));
+      if (o.lifted_off && following_faded_ && settle_.settled()) acks.push_back(finish(AckStage::kCompleted, now_ns));
       break;
     case Mode::kIsolate:
       if (o.compensation_active && settle_.settled()) acks.push_back(finish(AckStage::kCompleted, now_ns));
@@ -113,7 +133,7 @@ std::string ModeManager::goal_progress() const {
   std::ostringstream s;
   s << "lifted off: " << yes_no(o.lifted_off) << ", settled: " << yes_no(settle_.settled())
     << ", compensation: " << yes_no(o.compensation_active) << ", clamped: " << yes_no(o.clamped)
-    << ", coils off: " << yes_no(o.coils_off);
+    << ", coils off: " << yes_no(o.coils_off) << ", lift-off following faded: " << yes_no(following_faded_);
   if (o.estimate_valid) {
     s.precision(3);
     s << ", max |pos| " << o.pose.head<3>().cwiseAbs().maxCoeff() * 1e3 << " mm, max |vel| "

@@ -25,7 +25,7 @@ PlatformObservation with_fault(const std::string& reason) {
 }  // namespace
 
 TEST(EmergencyLock, PreemptsTheExecutingCommandWhichFailsWithTheReason) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate), 0);
   const auto acks = m.order_emergency_lock("lost control: no heartbeat", 5);
   ASSERT_EQ(acks.size(), 1u);
@@ -41,7 +41,7 @@ TEST(EmergencyLock, PreemptsTheExecutingCommandWhichFailsWithTheReason) {
 }
 
 TEST(EmergencyLock, RepeatedOrdersChangeNothingMore) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("near stroke", 1);
   m.take_events();
   const auto s = m.state();
@@ -51,7 +51,7 @@ TEST(EmergencyLock, RepeatedOrdersChangeNothingMore) {
 }
 
 TEST(EmergencyLock, LevitateIsRefusedUntilTheOperatorAcknowledges) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("coils 1 and 5 failed", 1);
   m.update(PlatformObservation{}, 2);  // the fault has cleared: that alone no longer unlocks
   const auto acks = m.handle(command(1, Mode::kLevitate), 3);
@@ -65,7 +65,7 @@ TEST(EmergencyLock, LevitateIsRefusedUntilTheOperatorAcknowledges) {
 }
 
 TEST(EmergencyLock, AckFaultIsRefusedWhileTheFaultHolds) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("coils 1 and 5 failed", 1);
   // No observation since the order: not yet known to be clear.
   auto acks = m.handle(ack_fault(1), 2);
@@ -82,7 +82,7 @@ TEST(EmergencyLock, AckFaultIsRefusedWhileTheFaultHolds) {
 }
 
 TEST(EmergencyLock, AckFaultOnceClearedGoesToLockedAndLevitateIsThenAccepted) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("sensing lost", 1);
   m.update(with_fault("sensing lost"), 2);
   m.update(PlatformObservation{}, 3);
@@ -107,7 +107,7 @@ TEST(EmergencyLock, AckFaultOnceClearedGoesToLockedAndLevitateIsThenAccepted) {
 }
 
 TEST(EmergencyLock, EveryNewEmergencyLockNeedsItsOwnAcknowledgement) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("first", 1);
   m.update(PlatformObservation{}, 2);
   ASSERT_EQ(m.handle(ack_fault(1), 3).back().stage, AckStage::kCompleted);
@@ -124,7 +124,7 @@ TEST(EmergencyLock, EveryNewEmergencyLockNeedsItsOwnAcknowledgement) {
 }
 
 TEST(EmergencyLock, ClearedAndAcknowledgedButUncontrollableStillRefusesLevitate) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("coils lost", 1);
   m.update(PlatformObservation{}, 2);
   ASSERT_EQ(m.handle(ack_fault(1), 3).back().stage, AckStage::kCompleted);
@@ -137,7 +137,7 @@ TEST(EmergencyLock, ClearedAndAcknowledgedButUncontrollableStillRefusesLevitate)
 }
 
 TEST(EmergencyLock, OnlyAckFaultOrLockAreAccepted) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.order_emergency_lock("x", 1);
   m.update(PlatformObservation{}, 2);
   EXPECT_EQ(m.handle(command(1, Mode::kIsolate), 3)[0].stage, AckStage::kRejected);

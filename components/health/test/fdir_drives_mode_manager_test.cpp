@@ -71,7 +71,7 @@ class HealthLoop {
   }
 
   FaultMonitor fdir_;
-  ModeManager modes_;
+  ModeManager modes_{test::settle_only()};
   PlatformObservation platform_;
 };
 

@@ -113,6 +113,15 @@ TEST(Observation, LiftedOffNeedsAValidEstimateAndAFloatingMode) {
   EXPECT_FALSE(build_observation(in, FdirAssessment{}).lifted_off);
 }
 
+TEST(Observation, ThePlatformsClockIsTheEstimatesFrameCount) {
+  ObservationInputs in;
+  EXPECT_LT(build_observation(in, FdirAssessment{}).platform_s, 0.0) << "no estimate: unknown";
+  in.estimate = centred_estimate();
+  in.estimate->sensor_seq = 7000;
+  in.loop_rate_hz = 2000.0;
+  EXPECT_DOUBLE_EQ(build_observation(in, FdirAssessment{}).platform_s, 3.5);
+}
+
 TEST(Observation, CompensationIsActiveOnlyWhenControlCommandedInIsolate) {
   ObservationInputs in;
   in.mode = Mode::kIsolate;
@@ -216,7 +225,8 @@ TEST(Observation, PlantReportsCarryLevitateAndLockToCompletion) {
   in.estimate = centred_estimate();
   in.plant = parse_plant_report("clamps=open coils=on");
   std::vector<msg::CommandAck> acks;
-  for (; t <= 1'000'000'000ull && acks.empty(); t += 10'000'000ull) {
+  for (; t <= 5'000'000'000ull && acks.empty(); t += 10'000'000ull) {  // 3 s lift-off following, 0.5 s hold
+    in.estimate->sensor_seq = t / 500'000;  // the platform in real time, 2 kHz frames
     in.mode = manager.mode();
     acks = manager.update(build_observation(in, fdir), t);
   }

@@ -19,7 +19,7 @@ using namespace mvip::health::test;
 }  // namespace
 
 TEST(LockPreemptsCommand, LockDuringCalibrationFailsTheRunThenLocks) {
-  ModeManager m;
+  ModeManager m(settle_only());
   std::uint64_t t = 0;
   m.handle(command(1, Mode::kLevitate), t);
   for (int i = 0; i < 7; ++i, t += 100 * kMs) m.update(floating(), t);
@@ -37,7 +37,7 @@ TEST(LockPreemptsCommand, LockDuringCalibrationFailsTheRunThenLocks) {
 }
 
 TEST(LockPreemptsCommand, LockDuringLiftOffPreemptsIt) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate), 0);
   const auto acks = m.handle(command(2, Mode::kLocked), 10);
   ASSERT_EQ(acks.size(), 3u);
@@ -47,7 +47,7 @@ TEST(LockPreemptsCommand, LockDuringLiftOffPreemptsIt) {
 }
 
 TEST(LockPreemptsCommand, SecondLockPreemptsTheFirstAndTakesItsPlace) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate), 0);
   m.update(floating(), 1);
   m.handle(command(2, Mode::kLocked), 2);
@@ -63,7 +63,7 @@ TEST(LockPreemptsCommand, SecondLockPreemptsTheFirstAndTakesItsPlace) {
 }
 
 TEST(LockPreemptsCommand, LockWithoutControlAuthorityGoesStraightToEmergencyLocked) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate), 0);
   auto o = floating();
   o.controllable = false;

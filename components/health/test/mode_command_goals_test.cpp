@@ -29,7 +29,7 @@ std::optional<msg::CommandAck> feed(ModeManager& m, const PlatformObservation& o
 }
 
 ModeManager levitating(std::uint64_t& t) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(100, Mode::kLevitate), t);
   feed(m, floating(), t, 700 * kMs);
   return m;
@@ -38,7 +38,7 @@ ModeManager levitating(std::uint64_t& t) {
 }  // namespace
 
 TEST(ModeCommandGoals, LevitateCompletesOnlyAfterTheHoldTimeSettled) {
-  ModeManager m;
+  ModeManager m(settle_only());
   std::uint64_t t = 0;
   m.handle(command(1, Mode::kLevitate), t);
   EXPECT_FALSE(feed(m, floating(), t, 500 * kMs)) << "0.4 s settled is shorter than the 0.5 s hold";
@@ -51,7 +51,7 @@ TEST(ModeCommandGoals, LevitateCompletesOnlyAfterTheHoldTimeSettled) {
 }
 
 TEST(ModeCommandGoals, ClampedFloaterAtTheCentreIsNotSettled) {
-  ModeManager m;
+  ModeManager m(settle_only());
   std::uint64_t t = 0;
   m.handle(command(1, Mode::kLevitate), t);
   PlatformObservation clamped;  // pose zero, but still on the clamps
@@ -60,7 +60,7 @@ TEST(ModeCommandGoals, ClampedFloaterAtTheCentreIsNotSettled) {
 }
 
 TEST(ModeCommandGoals, ExcursionBeyondTheExitBandRestartsTheHold) {
-  ModeManager m;
+  ModeManager m(settle_only());
   std::uint64_t t = 0;
   m.handle(command(1, Mode::kLevitate), t);
   feed(m, floating(), t, 400 * kMs);
@@ -70,7 +70,7 @@ TEST(ModeCommandGoals, ExcursionBeyondTheExitBandRestartsTheHold) {
 }
 
 TEST(ModeCommandGoals, OneNoisyObservationDoesNotRestartTheHold) {
-  ModeManager m;
+  ModeManager m(settle_only());
   std::uint64_t t = 0;
   m.handle(command(1, Mode::kLevitate), t);
   feed(m, floating(), t, 300 * kMs);
@@ -173,7 +173,7 @@ TEST(ModeCommandGoals, LockCompletesWhenClampedWithCoilsOff) {
 }
 
 TEST(ModeCommandGoals, StateSeqAdvancesOnEveryChangeOnly) {
-  ModeManager m;
+  ModeManager m(settle_only());
   const auto s0 = m.state();
   m.update(PlatformObservation{}, 5);
   EXPECT_EQ(m.state(), s0);

@@ -17,7 +17,7 @@ using namespace mvip::health::test;
 constexpr std::uint64_t kS = 1'000'000'000;
 
 ModeManager levitating(std::uint64_t& t) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(100, Mode::kLevitate), t);
   for (int i = 0; i < 7; ++i, t += 100 * kMs) m.update(floating(), t);
   return m;
@@ -32,13 +32,13 @@ TEST(ModeCommandTimeouts, DefaultTimeoutsAreTheDocumentedOnes) {
   EXPECT_EQ(d.calibrate_s, 300.0);
   EXPECT_EQ(d.lock_s, 10.0);
   EXPECT_EQ(d.max_timeout_s, 600.0);
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate), 5 * kS);
   EXPECT_EQ(m.deadline_ns(), 15 * kS);
 }
 
 TEST(ModeCommandTimeouts, LevitateFailsAtItsDeadlineThenLocksUnderControl) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate, 2.0), 0);
   const PlatformObservation still_clamped;
   EXPECT_TRUE(m.update(still_clamped, 2 * kS - 1).empty());
@@ -94,7 +94,7 @@ TEST(ModeCommandTimeouts, LockTimeoutClampsAsAnEmergency) {
 }
 
 TEST(ModeCommandTimeouts, UncommandedLockingThatNeverClampsEndsEmergencyLocked) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate, 1.0), 0);
   m.update(floating(1e-3), kS);  // never settles: FAILED, LOCKING
   ASSERT_EQ(m.mode(), Mode::kLocking);
@@ -106,7 +106,7 @@ TEST(ModeCommandTimeouts, UncommandedLockingThatNeverClampsEndsEmergencyLocked) 
 }
 
 TEST(ModeCommandTimeouts, GoalReachedAtTheDeadlineCompletes) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate, 0.5), 0);
   std::vector<msg::CommandAck> acks;
   for (std::uint64_t t = 0; t <= 500 * kMs; t += 100 * kMs) acks = m.update(floating(), t);

@@ -32,18 +32,18 @@ void expect_rejected(ModeManager& m, const msg::ModeCommand& c, const std::strin
 }  // namespace
 
 TEST(ModeCommandValidation, UnknownModeValueIsRejectedNamingTheValue) {
-  ModeManager m;
+  ModeManager m(settle_only());
   expect_rejected(m, command(1, static_cast<Mode>(42)), "unknown mode value 42");
 }
 
 TEST(ModeCommandValidation, ManagerOnlyModesAreNotCommands) {
-  ModeManager m;
+  ModeManager m(settle_only());
   expect_rejected(m, command(1, Mode::kLocking), "LOCKING is entered by the mode manager");
   expect_rejected(m, command(2, Mode::kEmergencyLocked), "EMERGENCY_LOCKED is entered by the mode manager");
 }
 
 TEST(ModeCommandValidation, LevitateNeedsTheFlightLoopRunning) {
-  ModeManager m;
+  ModeManager m(settle_only());
   PlatformObservation idle;
   idle.loop_running = false;
   idle.loop_idle_reason = "coil_currents never heard";
@@ -55,19 +55,19 @@ TEST(ModeCommandValidation, LevitateNeedsTheFlightLoopRunning) {
 }
 
 TEST(ModeCommandValidation, CommandIdZeroIsReserved) {
-  ModeManager m;
+  ModeManager m(settle_only());
   expect_rejected(m, command(0, Mode::kLevitate), "command id 0 is reserved");
 }
 
 TEST(ModeCommandValidation, DuplicateIdIsRejectedEvenAfterTheFirstFinished) {
-  ModeManager m;
+  ModeManager m(settle_only());
   ASSERT_EQ(m.handle(command(7, Mode::kLocked), 0).back().stage, AckStage::kCompleted);
   expect_rejected(m, command(7, Mode::kLocked), "duplicate command id 7");
   expect_rejected(m, command(7, Mode::kLevitate), "duplicate command id 7");
 }
 
 TEST(ModeCommandValidation, RejectedIdCannotBeReusedEither) {
-  ModeManager m;
+  ModeManager m(settle_only());
   expect_rejected(m, command(8, Mode::kIsolate), "not allowed from LOCKED");
   expect_rejected(m, command(8, Mode::kLevitate), "duplicate command id 8");
 }
@@ -83,7 +83,7 @@ TEST(ModeCommandValidation, IdWindowForgetsTheOldestIdOnly) {
 }
 
 TEST(ModeCommandValidation, NegativeNonFiniteOrAbsurdTimeoutsAreRejected) {
-  ModeManager m;
+  ModeManager m(settle_only());
   std::uint64_t id = 1;
   for (double t : {-1.0, -1e-9, std::nan(""), std::numeric_limits<double>::infinity(), 600.001, 1e12}) {
     expect_rejected(m, command(id++, Mode::kLevitate, t), "timeout_s");
@@ -92,7 +92,7 @@ TEST(ModeCommandValidation, NegativeNonFiniteOrAbsurdTimeoutsAreRejected) {
 }
 
 TEST(ModeCommandValidation, CommandWhileAnotherExecutesIsRejectedNamingIt) {
-  ModeManager m;
+  ModeManager m(settle_only());
   m.handle(command(1, Mode::kLevitate), 0);
   expect_rejected(m, command(2, Mode::kIsolate), "busy: command 1 (LEVITATE) is executing");
   expect_rejected(m, command(3, Mode::kCalibrate), "only LOCK preempts it");
@@ -101,7 +101,7 @@ TEST(ModeCommandValidation, CommandWhileAnotherExecutesIsRejectedNamingIt) {
 }
 
 TEST(ModeCommandValidation, AckStringsStayWithinTheirIdlBounds) {
-  ModeManager m;
+  ModeManager m(settle_only());
   msg::ModeCommand c = command(1, Mode::kCalibrate);
   c.issuer = std::string(100, 'g');
   const auto acks = m.handle(c, 0);

@@ -10,6 +10,15 @@ namespace mvip::health::test {
 
 inline constexpr std::uint64_t kMs = 1'000'000;
 
+// The mode rules without the lift-off's wait for control's stator following
+// to fade out (lift_off_follow_test.cpp tests that wait): LEVITATE completes
+// once settled for the hold, as the tests of the other rules assume.
+inline ModeManagerConfig settle_only() {
+  ModeManagerConfig c;
+  c.lift_off_follow_s = 0.0;
+  return c;
+}
+
 inline msg::ModeCommand command(std::uint64_t id, msg::Mode m, double timeout_s = 0.0) {
   return msg::ModeCommand{id, m, "ground", 0, timeout_s};
 }

@@ -19,7 +19,7 @@ using namespace mvip::health::test;
 // Brings a fresh manager into `mode` with no command executing (except in
 // CALIBRATE and LOCKING, which always carry one), at time *t.
 ModeManager manager_in(Mode mode, std::uint64_t& t) {
-  ModeManager m;
+  ModeManager m(settle_only());
   t = 0;
   auto settle = [&](PlatformObservation o) {
     for (int i = 0; i <= 6; ++i, t += 100 * kMs) m.update(o, t);

@@ -11,11 +11,12 @@
 // 6 mm circle); in CALIBRATE the centre plus a small sweep-sine (CalibrationSweep).
 // The loops' F_T' goes through FeedbackLinearisation (cable + gravity of the
 // platform) to the commanded F_C.
-// LOCKING returns the setpoint to the centre at a bounded rate; a
-// stator-following feed-forward makes the floater move with the stator while
-// clamped, in LEVITATE and in LOCKING, and fades out in ISOLATE and CALIBRATE
-// (LockApproach), so that neither releasing nor clamping a floater against a
-// moving stator kicks it. Every locked step resets the running
+// LOCKING returns the setpoint to the centre at a bounded rate. A
+// stator-following feed-forward (LockApproach) makes the floater move with
+// the stator when it is released (fading out over the lift-off's first
+// core::kLiftOffFollowFadeS, so ISOLATE and CALIBRATE fly free of the stator)
+// and again before the clamps close in LOCKING, so that neither releasing nor
+// clamping a floater against a moving stator kicks it. Every locked step resets the running
 // state (loops, setpoint program, sweep, LockApproach): LEVITATE after any
 // number of cycles starts like the first. An applied rectification is
 // calibration data and is kept across cycles.

@@ -68,6 +68,7 @@ class ModeManager {
   std::vector<msg::CommandAck> acknowledge_fault(const msg::ModeCommand& cmd, std::uint64_t now_ns);
   std::optional<std::string> precondition_refusal(msg::Mode requested) const;
   std::vector<msg::CommandAck> start(const msg::ModeCommand& cmd, std::uint64_t now_ns);
+  void track_lift_off(const PlatformObservation& obs, std::uint64_t now_ns);
   void check_goal(std::uint64_t now_ns, std::vector<msg::CommandAck>& acks);
   void check_deadline(std::uint64_t now_ns, std::vector<msg::CommandAck>& acks);
   std::string goal_progress() const;
@@ -92,6 +93,8 @@ class ModeManager {
   bool fault_cleared_ = true;  // false from an emergency order until an observation shows no fault
   std::string emergency_reason_;  // of the last emergency lock, for the operator
   SettleTracker settle_;
+  std::optional<double> lifted_off_since_s_;  // continuously lifted off since (the observation's clock)
+  bool following_faded_ = false;  // lifted off for lift_off_follow_s: control no longer follows the stator
   CommandIdWindow ids_;
   std::vector<msg::Event> events_;
   std::uint64_t event_seq_ = 0;

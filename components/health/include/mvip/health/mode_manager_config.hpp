@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mvip/core/lift_off.hpp"
+
 namespace mvip::health {
 
 // "Settled at the centre", with hysteresis: a hold starts when every
@@ -36,6 +38,11 @@ struct ModeTimeouts {
 
 struct ModeManagerConfig {
   SettledThresholds settled{};
+  // A lift-off follows the stator at first and control fades that out over
+  // this time (docs/operations.md, "Lift-off"): LEVITATE completes only once
+  // the floater has been lifted off this long, and the settle hold restarts
+  // then, so it is judged on a floater free of the stator.
+  double lift_off_follow_s = core::kLiftOffFollowFadeS;
   ModeTimeouts timeouts{};
   std::size_t command_id_window = 256;  // recent ids remembered for duplicate rejection
 };

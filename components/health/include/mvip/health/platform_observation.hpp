@@ -17,6 +17,11 @@ struct PlatformObservation {
   bool estimate_valid = false;
   core::Vec6 pose = core::Vec6::Zero();
   core::Vec6 velocity = core::Vec6::Zero();
+  // The platform's own clock: the estimate's sensor frame count times the
+  // frame period (s); < 0 when unknown. Control times the lift-off's stator
+  // following in frames, so the mode manager times its wait for it so too:
+  // in lock-step simulation the platform runs slower than the wall clock.
+  double platform_s = -1.0;
 
   bool clamped = true;       // clamps engaged on the floater
   bool lifted_off = false;   // clamps open and the floater free of them

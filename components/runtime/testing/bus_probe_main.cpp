@@ -4,9 +4,12 @@
 // reader, as a loop hop between processes has them), a StateEstimate
 // written and taken N times by one thread with the allocation / mutex
 // probes on, counted per write and per take (wait not counted).
-//   /work/wt/nsrun <ns> build/components/runtime/mvip-bus-probe [N]
+//   /work/wt/nsrun <ns> build/components/runtime/mvip-bus-probe [N] [fast|cyclone]
+// (tests/latency/count-hop-instructions.sh runs it under callgrind: the
+// instructions of one hop on every thread of the process, load-independent.)
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <thread>
 
 #include "mvip/bus/topics.hpp"
@@ -68,7 +71,12 @@ void measure(const char* stack, int n) {
 
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 2000;
-  measure("fast", n);
-  measure("cyclone", n);
+  const std::string only = argc > 2 ? argv[2] : "";
+  if (!only.empty() && only != "fast" && only != "cyclone") {
+    std::fprintf(stderr, "mvip-bus-probe: stack must be fast or cyclone, got '%s'\n", only.c_str());
+    return 2;
+  }
+  if (only.empty() || only == "fast") measure("fast", n);
+  if (only.empty() || only == "cyclone") measure("cyclone", n);
   return 0;
 }

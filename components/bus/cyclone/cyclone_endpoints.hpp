@@ -127,17 +127,14 @@ class CycloneReader final : public Reader<Domain> {
     ReaderStatus s;
     dds_subscription_matched_status_t matched{};
     dds_liveliness_changed_status_t liveliness{};
-    dds_requested_deadline_missed_status_t deadline{};
     dds_sample_lost_status_t lost{};
     dds_sample_rejected_status_t rejected{};
     check(dds_get_subscription_matched_status(reader_, &matched), "dds_get_subscription_matched_status");
     check(dds_get_liveliness_changed_status(reader_, &liveliness), "dds_get_liveliness_changed_status");
-    check(dds_get_requested_deadline_missed_status(reader_, &deadline), "dds_get_requested_deadline_missed_status");
     check(dds_get_sample_lost_status(reader_, &lost), "dds_get_sample_lost_status");
     check(dds_get_sample_rejected_status(reader_, &rejected), "dds_get_sample_rejected_status");
     s.matched_writers = static_cast<int>(matched.current_count);
     s.alive_writers = static_cast<int>(liveliness.alive_count);
-    s.deadline_missed_total = deadline.total_count;
     s.samples_lost = lost.total_count;
     s.samples_rejected = rejected.total_count + malformed_.load();
     return s;

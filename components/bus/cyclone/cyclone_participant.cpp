@@ -81,7 +81,6 @@ dds_qos_t* make_qos(const QosSpec& s) {
   dds_qset_durability(q, s.durability == Durability::kTransientLocal ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   const auto history = s.history == History::kKeepAll ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST;
   dds_qset_history(q, history, s.depth);
-  dds_qset_deadline(q, ns_or_infinite(s.deadline));
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, ns_or_infinite(s.liveliness_lease));
   const std::int32_t max_samples = unlimited_if_zero(s.max_samples);
   const std::int32_t max_instances = unlimited_if_zero(s.max_instances);

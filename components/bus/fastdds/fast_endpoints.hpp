@@ -121,15 +121,12 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
     ReaderStatus s;
     dds::SubscriptionMatchedStatus matched;
     dds::LivelinessChangedStatus liveliness;
-    dds::RequestedDeadlineMissedStatus deadline;
     dds::SampleLostStatus lost;
     reader_->get_subscription_matched_status(matched);
     reader_->get_liveliness_changed_status(liveliness);
-    reader_->get_requested_deadline_missed_status(deadline);
     reader_->get_sample_lost_status(lost);
     s.matched_writers = matched.current_count;
     s.alive_writers = liveliness.alive_count;
-    s.deadline_missed_total = static_cast<std::uint64_t>(deadline.total_count);
     s.samples_lost = static_cast<std::uint64_t>(lost.total_count);
     s.samples_rejected = rejected_.load();
     return s;

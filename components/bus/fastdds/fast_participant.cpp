@@ -38,7 +38,6 @@ void apply_qos(const QosSpec& spec, bool data_sharing, EndpointQos& qos) {
   const bool keep_all = spec.history == History::kKeepAll;
   qos.history().kind = keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = spec.depth;
-  qos.deadline().period = duration_or_infinite(spec.deadline);
   qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = duration_or_infinite(spec.liveliness_lease);
   // Fast DDS insists the assertion period is shorter than the lease.

@@ -135,15 +135,14 @@ TEST(CycloneReader, TakeHonoursMaxAndKeepsTheRest) {
   EXPECT_EQ(rest.back().data.seq, 49u);
 }
 
-TEST(CycloneReader, StatusCountsMatchedWritersAndMissedDeadlines) {
+TEST(CycloneReader, StatusCountsMatchedAndAliveWriters) {
   auto p = create_participant(cyclone_config("cyclone_status"));
-  auto reader = p->create_reader(topics::kSensorFrame);  // 2 ms deadline
+  auto reader = p->create_reader(topics::kSensorFrame);
   EXPECT_EQ(reader->status().matched_writers, 0);
   auto writer = p->create_writer(topics::kSensorFrame);
   ASSERT_TRUE(reader->wait_for_writers(1, 5s));
   writer->write(msg::SensorFrame{});
-  // The writer then falls silent: the requested deadline passes.
-  EXPECT_TRUE(detail::poll_until([&] { return reader->status().deadline_missed_total > 0; }, 5000ms));
+  ASSERT_EQ(take_at_least(*reader, 1).size(), 1u);
   const ReaderStatus s = reader->status();
   EXPECT_EQ(s.matched_writers, 1);
   EXPECT_EQ(s.alive_writers, 1);

@@ -28,7 +28,6 @@ dds_qos_t* control_loop_qos() {
                        DDS_MSECS(100));
   dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, spec.depth);
-  dds_qset_deadline(q, spec.deadline.count() > 0 ? spec.deadline.count() : DDS_INFINITY);
   return q;
 }
 

@@ -39,7 +39,6 @@ void apply_control_loop_qos(EndpointQos& qos) {
   qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = spec.depth;
-  qos.deadline().period = to_duration(spec.deadline);
   if (bus::detail::fastdds_data_sharing()) {
     qos.data_sharing().automatic();
   } else {

@@ -32,7 +32,6 @@ struct Sample {
 struct ReaderStatus {
   int matched_writers = 0;
   int alive_writers = 0;                     // per liveliness QoS
-  std::uint64_t deadline_missed_total = 0;   // requested deadline missed
   std::uint64_t samples_lost = 0;
   std::uint64_t samples_rejected = 0;        // malformed on arrival (e.g. enum out of range)
 };

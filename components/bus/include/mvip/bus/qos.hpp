@@ -8,13 +8,13 @@
 namespace mvip::bus {
 
 enum class QosProfile {
-  kControlLoop,    // 2 kHz loop topics: best-effort, keep-last 1, deadline
+  kControlLoop,    // 2 kHz loop topics: best-effort, keep-last 1
   kCommand,        // ground commands: reliable, keep-all, volatile (never replayed to a restarted manager)
   kCommandStatus,  // acks, mode state, calibration: reliable, transient-local, keep-last 8 per instance
   kTelemetry,      // ground telemetry: reliable, keep-last 16
   kEvent,          // events: reliable, transient-local, keep-last 64 (a late console sees recent history)
   kHealth,         // component health: reliable, keep-last 1 per instance, liveliness lease
-  kMonitor,        // 100 Hz decimation of a loop topic for FDIR and tools: best-effort, keep-last 1, no deadline
+  kMonitor,        // 100 Hz decimation of a loop topic for FDIR and tools: best-effort, keep-last 1
 };
 
 enum class Reliability { kBestEffort, kReliable };
@@ -26,7 +26,6 @@ struct QosSpec {
   Durability durability = Durability::kVolatile;
   History history = History::kKeepLast;
   std::int32_t depth = 1;                       // keep-last depth per instance
-  std::chrono::nanoseconds deadline{0};         // 0: no deadline
   std::chrono::nanoseconds liveliness_lease{0}; // 0: infinite (automatic liveliness)
   std::int32_t max_instances = 0;               // 0: unlimited (Fast DDS defaults to 10)
   std::int32_t max_samples = 0;                 // 0: unlimited (bounds keep-all)

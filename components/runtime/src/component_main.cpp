@@ -4,7 +4,6 @@
 
 #include "mvip/core/platform_config_loader.hpp"
 #include "mvip/runtime/component_options.hpp"
-#include "mvip/runtime/middleware_threads.hpp"
 #include "mvip/runtime/realtime.hpp"
 
 namespace mvip::runtime {
@@ -28,14 +27,10 @@ int component_main(int argc, char** argv, const std::string& component,
     const auto realtime = start_process_realtime(common.name);
     const auto platform = core::load_platform_config(common.platform_file);
     const auto config = participant_config(common);
-    std::unique_ptr<bus::Participant> participant;
-    std::vector<std::unique_ptr<Node>> nodes;
-    {
-      const MiddlewareThreadScope middleware(realtime, common.name);  // the bus's threads and the readers' inherit it
-      participant = bus::create_participant(config);
-      nodes.push_back(factory(NodeContext{*participant, platform, common.name, realtime}));
-    }
+    auto participant = bus::create_participant(config);
     spdlog::info("{}: {} on domain {}", common.name, bus::to_string(config.stack), config.domain_id);
+    std::vector<std::unique_ptr<Node>> nodes;
+    nodes.push_back(factory(NodeContext{*participant, platform, common.name, realtime}));
     run_nodes(nodes, std::chrono::milliseconds(10), std::chrono::duration_cast<std::chrono::nanoseconds>(
                                                         std::chrono::duration<double>(run_for_s)));
     return 0;

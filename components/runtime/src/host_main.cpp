@@ -4,7 +4,6 @@
 #include "mvip/runtime/component_main.hpp"
 #include "mvip/runtime/component_options.hpp"
 #include "mvip/runtime/component_registration.hpp"
-#include "mvip/runtime/middleware_threads.hpp"
 #include "mvip/runtime/realtime.hpp"
 
 namespace mvip::runtime {
@@ -33,16 +32,12 @@ int run_hosted(const CommonOptions& common, double run_for_s, const std::vector<
   const auto realtime = start_process_realtime(common.name);
   const auto platform = core::load_platform_config(common.platform_file);
   const auto config = participant_config(common);
-  std::unique_ptr<bus::Participant> participant;
+  auto participant = bus::create_participant(config);
   std::vector<std::unique_ptr<Node>> nodes;
   std::string names;
-  {
-    const MiddlewareThreadScope middleware(realtime, common.name);  // the bus's threads and the readers' inherit it
-    participant = bus::create_participant(config);
-    for (const auto* r : hosted) {
-      nodes.push_back(r->factory(NodeContext{*participant, platform, r->name, realtime}));
-      names += (names.empty() ? "" : " ") + r->name;
-    }
+  for (const auto* r : hosted) {
+    nodes.push_back(r->factory(NodeContext{*participant, platform, r->name, realtime}));
+    names += (names.empty() ? "" : " ") + r->name;
   }
   spdlog::info("{}: [{}] on {} domain {}", common.name, names, bus::to_string(config.stack), config.domain_id);
   run_nodes(nodes, std::chrono::milliseconds(10),

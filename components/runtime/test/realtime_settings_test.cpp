@@ -2,15 +2,11 @@
 // typo must not silently mean normal scheduling.
 #include <gtest/gtest.h>
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <atomic>
 #include <cstdlib>
 #include <thread>
 
 #include "mvip/runtime/loop_thread.hpp"
-#include "mvip/runtime/middleware_threads.hpp"
 #include "mvip/runtime/realtime.hpp"
 
 namespace mvip::runtime {
@@ -96,106 +92,6 @@ TEST_F(RtEnv, ALoopThreadWhoseOptionalSettingsAreRefusedRunsAndStopsOnRequest) {
     while (cycles == 0) std::this_thread::yield();
   }  // destruction stops and joins
   EXPECT_GT(cycles.load(), 0);
-}
-
-TEST(MiddlewareSettings, AreTenBelowTheLoopThreadsOnTheSameCpusWithoutMlock) {
-  RealtimeSettings loop;
-  loop.priority = 80;
-  loop.cpus = {1};
-  loop.lock_memory = true;
-  loop.required = false;
-  const auto m = middleware_settings(loop);
-  EXPECT_EQ(m.priority, 70);
-  EXPECT_EQ(m.cpus, (std::vector<int>{1}));
-  EXPECT_FALSE(m.lock_memory);
-  EXPECT_FALSE(m.required);
-  loop.priority = 5;
-  EXPECT_EQ(middleware_settings(loop).priority, 1);  // never 0: that is not a SCHED_FIFO priority
-  EXPECT_FALSE(middleware_settings(RealtimeSettings{}).any());
-}
-
-// What a thread sees of its own scheduling.
-struct Scheduling {
-  int policy = -1;
-  int priority = -1;
-  int cpus = -1;
-};
-
-Scheduling scheduling_of_this_thread() {
-  Scheduling s;
-  sched_param p{};
-  ::pthread_getschedparam(::pthread_self(), &s.policy, &p);
-  s.priority = p.sched_priority;
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  ::pthread_getaffinity_np(::pthread_self(), sizeof(set), &set);
-  s.cpus = CPU_COUNT(&set);
-  return s;
-}
-
-Scheduling scheduling_of_a_new_thread() {
-  Scheduling s;
-  std::thread([&] { s = scheduling_of_this_thread(); }).join();
-  return s;
-}
-
-bool may_use_fifo() {
-  sched_param p{};
-  p.sched_priority = 1;
-  if (::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &p) != 0) return false;
-  p.sched_priority = 0;
-  ::pthread_setschedparam(::pthread_self(), SCHED_OTHER, &p);
-  return true;
-}
-
-TEST(MiddlewareThreadScope, ThreadsStartedInsideInheritItAndTheCallerGetsItsOwnSchedulingBack) {
-  if (!may_use_fifo()) GTEST_SKIP() << "no CAP_SYS_NICE / RLIMIT_RTPRIO here: SCHED_FIFO cannot be tried";
-  const Scheduling before = scheduling_of_this_thread();
-  ASSERT_EQ(before.policy, SCHED_OTHER);
-  RealtimeSettings loop;
-  loop.priority = 12;  // middleware 2: low enough to disturb nothing while the test runs
-  loop.cpus = {0};
-  {
-    const MiddlewareThreadScope scope(loop, "test");
-    const Scheduling inside = scheduling_of_a_new_thread();
-    EXPECT_EQ(inside.policy, SCHED_FIFO);
-    EXPECT_EQ(inside.priority, 2);
-    EXPECT_EQ(inside.cpus, 1);
-  }
-  const Scheduling after = scheduling_of_this_thread();
-  EXPECT_EQ(after.policy, before.policy);
-  EXPECT_EQ(after.priority, before.priority);
-  EXPECT_EQ(after.cpus, before.cpus);
-  EXPECT_EQ(scheduling_of_a_new_thread().policy, SCHED_OTHER);  // threads started later: normal
-}
-
-TEST(MiddlewareThreadScope, ARequiredRefusalThrowsNamingTheMiddlewareAndUndoesWhatWasApplied) {
-  if (!may_use_fifo()) GTEST_SKIP() << "no CAP_SYS_NICE / RLIMIT_RTPRIO here: SCHED_FIFO cannot be tried";
-  RealtimeSettings loop;
-  loop.priority = 12;
-  loop.cpus = {1000};  // refused; SCHED_FIFO 2 is applied all the same, then undone
-  try {
-    const MiddlewareThreadScope scope(loop, "test");
-    FAIL() << "a required CPU that does not exist was accepted";
-  } catch (const RealtimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("middleware threads: CPU affinity 1000 refused: CPU 1000 does not exist"),
-              std::string::npos)
-        << e.what();
-  }
-  EXPECT_EQ(scheduling_of_this_thread().policy, SCHED_OTHER);
-}
-
-TEST(MiddlewareThreadScope, AnOptionalRefusalRunsOnWithWhatCouldBeHad) {
-  if (!may_use_fifo()) GTEST_SKIP() << "no CAP_SYS_NICE / RLIMIT_RTPRIO here: SCHED_FIFO cannot be tried";
-  RealtimeSettings loop;
-  loop.priority = 12;
-  loop.cpus = {1000};
-  loop.required = false;
-  {
-    const MiddlewareThreadScope scope(loop, "test");
-    EXPECT_EQ(scheduling_of_a_new_thread().policy, SCHED_FIFO);
-  }
-  EXPECT_EQ(scheduling_of_this_thread().policy, SCHED_OTHER);
 }
 
 }  // namespace

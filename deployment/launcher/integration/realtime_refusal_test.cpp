@@ -37,9 +37,8 @@ TEST(RealtimeRefusal, RequiredFifoWithoutCapSysNiceRefusesToStartNamingThePrivil
   ASSERT_TRUE(r.exit.has_value());
   EXPECT_EQ(*r.exit, 4) << r.output;
   EXPECT_NE(r.output.find("refusing to start"), std::string::npos) << r.output;
-  // The middleware's threads are set up first (with the bus), 10 below the loop threads.
-  EXPECT_NE(r.output.find("middleware threads: SCHED_FIFO priority 70 refused"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("CAP_SYS_NICE or RLIMIT_RTPRIO >= 70 (RLIMIT_RTPRIO is 0)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("SCHED_FIFO priority 80 refused"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("CAP_SYS_NICE or RLIMIT_RTPRIO >= 80 (RLIMIT_RTPRIO is 0)"), std::string::npos) << r.output;
 }
 
 TEST(RealtimeRefusal, RequiredMlockallWithoutCapIpcLockRefusesToStartNamingThePrivilege) {
@@ -63,9 +62,6 @@ TEST(RealtimeRefusal, OptionalSettingsRefusedWarnAndTheProcessRunsOn) {
   const auto r = run_sensing({{"MVIP_RT_PRIORITY", "80"}, {"MVIP_RT_REQUIRED", "optional"}}, kUnprivileged);
   ASSERT_TRUE(r.exit.has_value());
   EXPECT_EQ(*r.exit, 0) << r.output;  // ran its second and stopped cleanly
-  EXPECT_NE(r.output.find("real-time settings optional, running without: middleware threads: SCHED_FIFO priority 70 refused"),
-            std::string::npos)
-      << r.output;
   EXPECT_NE(r.output.find("real-time settings optional, running without: SCHED_FIFO priority 80 refused"),
             std::string::npos)
       << r.output;

@@ -15,7 +15,9 @@ ControlNode::ControlNode(const runtime::NodeContext& ctx, const ControlLawConfig
       telemetry_out_(ctx.participant, bus::topics::kPlatformTelemetry),
       mode_(ctx.participant, bus::topics::kModeState),
       calibration_(ctx.participant, bus::topics::kCalibrationResult),
-      currents_(ctx.participant, bus::topics::kCoilCurrents),
+      // The currents only go into the 50 Hz telemetry: the 100 Hz monitor
+      // decimation is enough, and reading the 2 kHz topic cost ~6.6 % of a core.
+      currents_(ctx.participant, bus::topics::kCoilCurrentsMonitor),
       loop_(ctx, {bus::topics::kStateEstimate, bus::topics::kWrenchCommand, bus::topics::kWrenchCommandMonitor}, *this) {}
 
 void ControlNode::poll(std::uint64_t now_ns) {

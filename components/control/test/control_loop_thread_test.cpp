@@ -19,7 +19,7 @@ TEST(ControlLoopThread, HundredThousandCyclesWithoutAllocationOrLock) {
   runtime::testing::LoopProbe probe;
   const auto platform = test::tuned_platform(/*gravity_on=*/true);
   auto modes = bus.create_writer(bus::topics::kModeState);
-  auto currents = bus.create_writer(bus::topics::kCoilCurrents);
+  auto currents = bus.create_writer(bus::topics::kCoilCurrentsMonitor);
   auto estimates = bus.create_writer(bus::topics::kStateEstimate);
   auto commands = bus.create_reader(bus::topics::kWrenchCommand);
   auto telemetry = bus.create_reader(bus::topics::kPlatformTelemetry);

@@ -37,24 +37,17 @@ void put_map(std::string& b, const std::map<K, V>& m) {
 std::uint32_t crc32_of(std::uint32_t crc, const char* data, std::size_t n) {
   return static_cast<std::uint32_t>(::crc32(crc, reinterpret_cast<const Bytef*>(data), static_cast<uInt>(n)));
 }
-std::string record(std::uint8_t opcode, const std::string& content) {
-  std::string r(1, static_cast<char>(opcode));
-  put<std::uint64_t>(r, content.size());
-  return r + content;
-}
 
 }  // namespace
 
 McapWriter::McapWriter(const std::string& path, const std::string& library, std::size_t chunk_bytes)
     : path_(path), out_(path, std::ios::binary | std::ios::trunc), chunk_bytes_(chunk_bytes) {
   if (!out_) throw ArchiveError(path + ": cannot create the MCAP file");
-  out_.write(kMagic, sizeof kMagic);
-  written_ = sizeof kMagic;
-  crc_ = crc32_of(0, kMagic, sizeof kMagic);
+  write_bytes({kMagic, sizeof kMagic});
   std::string header;
   put_string(header, "");  // no profile: the schemas say what the bytes are
   put_string(header, library);
-  emit(kHeader, header);
+  emit(kHeader, {header});
 }
 
 McapWriter::~McapWriter() {
@@ -66,11 +59,21 @@ McapWriter::~McapWriter() {
   }
 }
 
-void McapWriter::emit(std::uint8_t opcode, const std::string& content) {
-  const std::string r = record(opcode, content);
-  out_.write(r.data(), static_cast<std::streamsize>(r.size()));
-  crc_ = crc32_of(crc_, r.data(), r.size());
-  written_ += r.size();
+void McapWriter::write_bytes(std::string_view bytes) {
+  out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  crc_ = crc32_of(crc_, bytes.data(), bytes.size());
+  written_ += bytes.size();
+}
+
+// The record's content may come in parts (a chunk's fields, then its
+// records): written as they are, never joined into one copy.
+void McapWriter::emit(std::uint8_t opcode, std::initializer_list<std::string_view> content) {
+  std::uint64_t size = 0;
+  for (auto part : content) size += part.size();
+  std::string head(1, static_cast<char>(opcode));
+  put<std::uint64_t>(head, size);
+  write_bytes(head);
+  for (auto part : content) write_bytes(part);
 }
 
 std::uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding, const std::string& data) {
@@ -80,7 +83,7 @@ std::uint16_t McapWriter::add_schema(const std::string& name, const std::string&
   put_string(c, name);
   put_string(c, encoding);
   put_string(c, data);
-  emit(kSchema, c);
+  emit(kSchema, {c});
   schema_records_.push_back(c);
   return id;
 }
@@ -95,7 +98,7 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
   put_string(c, topic);
   put_string(c, message_encoding);
   put_map(c, metadata);
-  emit(kChannel, c);
+  emit(kChannel, {c});
   channel_records_.push_back(c);
   channel_counts_[id] = 0;
   return id;
@@ -131,8 +134,7 @@ void McapWriter::flush_chunk() {
   put<std::uint32_t>(c, crc32_of(0, chunk_.data(), chunk_.size()));
   put_string(c, "");  // uncompressed: export speed over size; mcap tools can recompress
   put<std::uint64_t>(c, chunk_.size());
-  c += chunk_;
-  emit(kChunk, c);
+  emit(kChunk, {c, chunk_});
   ix.length = written_ - ix.offset;
   const std::uint64_t indexes_start = written_;
   for (const auto& [channel, entries] : chunk_index_) {
@@ -144,7 +146,7 @@ void McapWriter::flush_chunk() {
       put<std::uint64_t>(m, time);
       put<std::uint64_t>(m, offset);
     }
-    emit(kMessageIndex, m);
+    emit(kMessageIndex, {m});
   }
   ix.index_length = written_ - indexes_start;
   chunks_.push_back(std::move(ix));
@@ -160,9 +162,9 @@ void McapWriter::close() {
   flush_chunk();
   std::string data_end;
   put<std::uint32_t>(data_end, crc_);
-  emit(kDataEnd, data_end);
+  emit(kDataEnd, {data_end});
   write_summary();
-  out_.write(kMagic, sizeof kMagic);
+  write_bytes({kMagic, sizeof kMagic});
   out_.close();
   if (!out_) throw ArchiveError(path_ + ": writing the MCAP file failed (disk full?)");
 }
@@ -178,7 +180,7 @@ void McapWriter::write_summary() {
   auto group = [&](std::uint8_t opcode, const std::vector<std::string>& contents) {
     if (contents.empty()) return;
     const std::uint64_t start = written_;
-    for (const auto& c : contents) emit(opcode, c);
+    for (const auto& c : contents) emit(opcode, {c});
     groups.push_back({opcode, start, written_ - start});
   };
   group(kSchema, schema_records_);
@@ -215,7 +217,7 @@ void McapWriter::write_summary() {
     put<std::uint8_t>(c, g.opcode);
     put<std::uint64_t>(c, g.start);
     put<std::uint64_t>(c, g.length);
-    emit(kSummaryOffset, c);
+    emit(kSummaryOffset, {c});
   }
   // The summary CRC covers the footer's own opcode, length and two offsets.
   std::string footer;
@@ -226,7 +228,7 @@ void McapWriter::write_summary() {
   head += footer;
   const std::uint32_t crc = crc32_of(crc_, head.data(), head.size());
   put<std::uint32_t>(footer, crc);
-  emit(kFooter, footer);
+  emit(kFooter, {footer});
 }
 
 }  // namespace mvip::archive

@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <initializer_list>
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -41,7 +43,8 @@ class McapWriter {
     std::map<std::uint16_t, std::uint64_t> index_offsets;
   };
   void flush_chunk();
-  void emit(std::uint8_t opcode, const std::string& content);
+  void write_bytes(std::string_view bytes);
+  void emit(std::uint8_t opcode, std::initializer_list<std::string_view> content);
   void write_summary();
 
   std::string path_;

@@ -117,7 +117,8 @@ TEST(McapExport, SmallChunksAreEachIndexedAndReadBackInTimeOrder) {
                                      "mvip/event", "cdr", {});
     std::uint64_t t = 100;
     archive.for_each({}, [&](const StoredSample& s) {
-      mcap.write_message(ch, static_cast<std::uint32_t>(s.seq), t++, t, s.cdr);
+      mcap.write_message(ch, static_cast<std::uint32_t>(s.seq), t, t, s.cdr);
+      ++t;
       return true;
     });
     mcap.close();

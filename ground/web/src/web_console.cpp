@@ -3,7 +3,6 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
-#include <cstring>
 #include <fstream>
 #include <optional>
 #include <random>
@@ -51,7 +50,7 @@ std::optional<std::string> read_file(const std::string& path) {
 }
 
 std::string content_type(const std::string& path) {
-  const auto ends = [&](const char* e) { return path.size() >= std::strlen(e) && path.compare(path.size() - std::strlen(e), std::string::npos, e) == 0; };
+  const auto ends = [&](const char* e) { return path.ends_with(e); };
   if (ends(".html")) return "text/html; charset=utf-8";
   if (ends(".js") || ends(".mjs")) return "text/javascript";
   if (ends(".css")) return "text/css";
@@ -99,7 +98,7 @@ std::size_t load_archive(const std::string& path, WebFeed& feed, ConsoleState& s
   archive::SampleFilter all;
   all.order = archive::SampleFilter::Order::kByReceiveTime;
   reader.for_each(all, [&](const archive::StoredSample& s) {
-    const std::string name = reader.topic(s.topic_id)->name;
+    const std::string& name = reader.topic(s.topic_id)->name;
     const double t = static_cast<double>(s.source_ns ? s.source_ns : s.receive_ns) * 1e-6;
     if (name == bus::topics::kPlatformTelemetry.spec.name) {
       const auto m = bus::cdr::deserialize<msg::PlatformTelemetry>(s.cdr);

@@ -32,8 +32,14 @@ class TypedTap final : public Recorder::Tap {
     // untaken samples under load (docs/interop.md); it is the only taker.
     reader_->on_data_available([this] { drain(); });
   }
-  // The reader goes first, while the mutex and scratch its callback uses still exist.
-  ~TypedTap() override { reader_.reset(); }
+  // The callback goes first, while reader_ still points at the reader (reset()
+  // nulls the pointer before the reader's destructor waits for a running
+  // callback, which then read nullptr: seen as a segfault at the recorder's
+  // exit); then the reader, while the mutex and scratch still exist.
+  ~TypedTap() override {
+    reader_->on_data_available({});
+    reader_.reset();
+  }
   bus::ReaderStatus status() const override { return reader_->status(); }
 
  private:

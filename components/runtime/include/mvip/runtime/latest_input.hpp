@@ -24,7 +24,12 @@ class LatestInput {
     reader_->on_data_available([this] { drain(); });
     drain();  // transient-local samples already there (ModeState) count before the first cycle
   }
-  ~LatestInput() { reader_.reset(); }  // no callback runs after this
+  // The callback first, waiting for one that runs: it reads reader_, which
+  // reset() nulls before the reader's destructor waits.
+  ~LatestInput() {
+    reader_->on_data_available({});
+    reader_.reset();
+  }
   LatestInput(const LatestInput&) = delete;
   LatestInput& operator=(const LatestInput&) = delete;
 

@@ -28,7 +28,12 @@ class Inbox {
     // notification: take them once here. The backend serialises takes.
     take_arrivals();
   }
-  ~Inbox() { reader_.reset(); }  // no callback may run into a destroyed queue
+  // The callback first, waiting for one that runs (it reads reader_, which
+  // reset() nulls before the reader's destructor waits), then the reader.
+  ~Inbox() {
+    reader_->on_data_available({});
+    reader_.reset();
+  }
   Inbox(const Inbox&) = delete;
   Inbox& operator=(const Inbox&) = delete;
 

@@ -18,6 +18,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(OpenSSL 3 REQUIRED)  # DDS Security: the bus's file checks, mvip-pki
 if(MVIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(rapidcheck REQUIRED)
@@ -32,11 +33,15 @@ endif()
 # into binaries as the default so that a build tree works without installing.
 set(MVIP_DEPLOYMENT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/deployment")
 
-# mvip_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [TIMEOUT s] [SERIAL])
+# mvip_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [TIMEOUT s] [SERIAL] [SECURED])
 # One GoogleTest executable; every test case is registered with CTest and
-# carries a timeout so that no test process can hang CI.
+# carries a timeout so that no test process can hang CI. DDS Security is on
+# by default in every program; a test binary that does not make its own
+# identities (SECURED) runs with the explicit opt-out MVIP_SECURITY=off
+# (docs/security.md, "Tests"). mvip-launch turns it back on for the
+# processes it starts.
 function(mvip_add_test)
-  cmake_parse_arguments(T "SERIAL" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL;SECURED" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT MVIP_BUILD_TESTS)
     return()
   endif()
@@ -45,8 +50,13 @@ function(mvip_add_test)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  if(T_SECURED)
+    set(T_SECURITY "MVIP_SECURITY=on")
+  else()
+    set(T_SECURITY "MVIP_SECURITY=off")
+  endif()
   gtest_discover_tests(${T_NAME}
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${T_SERIAL}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${T_SERIAL} ENVIRONMENT "${T_SECURITY}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
@@ -82,9 +92,24 @@ function(mvip_add_component)
   endif()
 endfunction()
 
+# mvip_default_test_security(): called at the end of a CMakeLists.txt with
+# plain add_test() tests (scripts, tools); gives them the same explicit DDS
+# Security opt-out as mvip_add_test's unless they set MVIP_SECURITY
+# themselves (docs/security.md, "Tests").
+function(mvip_default_test_security)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS tests)
+    get_test_property(${t} ENVIRONMENT env)
+    if(NOT env MATCHES "MVIP_SECURITY=")
+      set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "MVIP_SECURITY=off")
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(ground)
+add_subdirectory(deployment/pki)
 add_subdirectory(deployment/launcher)
 if(MVIP_BUILD_TESTS)
   add_subdirectory(tests)

@@ -15,6 +15,8 @@ PACKAGES=(
   # maths, config, CLI, logging, JSON, archive
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libsqlite3-dev sqlite3
+  # DDS Security: the bus checks identity files and mvip-pki makes them with libcrypto
+  libssl-dev openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # verification and loop-benchmark plots (PNG), namespace tests, network checks

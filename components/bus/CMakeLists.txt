@@ -3,10 +3,14 @@
 # stack implements it; mvip_bus adds create_participant(), which picks the
 # backend at run time.
 add_library(mvip_bus_api STATIC
-  src/qos.cpp src/participant_config.cpp src/messages.cpp src/wire_bounds.cpp src/cdr.cpp)
+  src/qos.cpp src/participant_config.cpp src/messages.cpp src/wire_bounds.cpp src/cdr.cpp
+  src/access.cpp src/security.cpp)
 target_include_directories(mvip_bus_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mvip_bus_api PUBLIC mvip_core)
-target_compile_definitions(mvip_bus_api PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds")
+target_link_libraries(mvip_bus_api PUBLIC mvip_core PRIVATE OpenSSL::Crypto)
+# Cyclone loads its security plugins by absolute path (shared/dds-facts.md).
+set(MVIP_CYCLONE_SECURITY_DIR "/usr/lib/x86_64-linux-gnu/libddsc0debian" CACHE PATH "folder of libdds_security_*.so")
+target_compile_definitions(mvip_bus_api PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds"
+                                                MVIP_CYCLONE_SECURITY_DIR="${MVIP_CYCLONE_SECURITY_DIR}")
 set_target_properties(mvip_bus_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(fastdds)

@@ -5,6 +5,7 @@
 
 #include "cyclone_confinement.hpp"
 #include "mvip/bus/detail/backends.hpp"
+#include "mvip/bus/security.hpp"
 
 namespace mvip::bus {
 
@@ -94,11 +95,16 @@ dds_qos_t* make_qos(const QosSpec& s) {
 
 CycloneParticipant::CycloneParticipant(const ParticipantConfig& config) : config_(config) {
   const CheckedConfig checked = load_confined_config(config.cyclone_uri, config.domain_id);
+  // Per participant, not per domain: co-located participants of one process
+  // share the domain but each has its own identity.
+  std::vector<std::pair<std::string, std::string>> security;
+  if (config.security) security = cyclone_security_properties(checked_security_files(config));
   if (checked.shared_memory) require_roudi(checked.source);
   acquire_domain(config.domain_id, checked.xml);
   try {
     QosPtr qos(dds_create_qos(), &dds_delete_qos);
     if (!config.name.empty()) dds_qset_entity_name(qos.get(), config.name.c_str());
+    for (const auto& [name, value] : security) dds_qset_prop(qos.get(), name.c_str(), value.c_str());
     participant_ = check(dds_create_participant(config.domain_id, qos.get(), nullptr), "dds_create_participant");
     const QosPtr parts = partition_qos(config.partitions);
     publisher_ = check(dds_create_publisher(participant_, parts.get(), nullptr), "dds_create_publisher");

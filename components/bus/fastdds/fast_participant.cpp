@@ -9,6 +9,7 @@
 
 #include "fast_core.hpp"
 #include "mvip/bus/detail/backends.hpp"
+#include "mvip/bus/security.hpp"
 
 namespace mvip::bus::fast {
 
@@ -122,7 +123,12 @@ dds::Topic* FastCore::topic(const TopicSpec& spec, dds::TypeSupport type) {
 namespace mvip::bus::detail {
 
 std::unique_ptr<Participant> create_fastdds_participant(const ParticipantConfig& config) {
-  const auto qos = fast::confined_participant_qos(config);
+  auto qos = fast::confined_participant_qos(config);
+  if (config.security) {
+    for (auto& [name, value] : fastdds_security_properties(checked_security_files(config))) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+  }
   return std::make_unique<fast::FastParticipant>(std::make_shared<fast::FastCore>(config, qos));
 }
 

@@ -51,6 +51,12 @@ ParticipantConfig default_participant_config(std::string name, std::optional<std
   c.fastdds_profile_file = env("MVIP_FASTDDS_PROFILE").value_or(MVIP_DDS_CONFIG_DIR "/fastdds-loopback.xml");
   c.fastdds_profile_name = env("MVIP_FASTDDS_PROFILE_NAME").value_or("mvip_participant");
   c.cyclone_uri = env("CYCLONEDDS_URI").value_or("file://" MVIP_DDS_CONFIG_DIR "/cyclonedds-loopback.xml");
+  const std::string security = env("MVIP_SECURITY").value_or("on");
+  if (security != "on" && security != "off") {
+    throw BusError("MVIP_SECURITY='" + security + "': valid values are on, off");
+  }
+  c.security = security == "on";
+  c.security_dir = env("MVIP_SECURITY_DIR").value_or("");
   return c;
 }
 

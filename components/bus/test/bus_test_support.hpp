@@ -23,6 +23,7 @@ inline constexpr std::uint32_t kCycloneTestDomain = 11;
 // partition per process keeps their endpoints from matching each other.
 inline ParticipantConfig test_config(const char* stack, std::uint32_t domain, const std::string& name) {
   ParticipantConfig c = default_participant_config(name, stack);
+  c.security = false;  // the seam's own unit tests: the documented opt-out (docs/security.md)
   c.domain_id = domain;
   c.partitions = {std::string("mvip_") + stack + "_test_" + std::to_string(::getpid())};
   return c;

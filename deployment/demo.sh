@@ -41,6 +41,11 @@ DESCRIPTOR="$(dirname "$0")/sim-single-host.yaml"
 [ "$STACK" = fast ] || DESCRIPTOR="$(dirname "$0")/mixed-stack.yaml"
 stack_of() { if [ "$STACK" = cyclone ]; then echo cyclone; else echo fast; fi; }
 
+# DDS Security is on (docs/security.md): the launcher makes the CA and every
+# identity in $LOGS/security before it starts anything; the console uses its
+# own identity ("console", the only one that may command) from there.
+export MVIP_SECURITY=on MVIP_SECURITY_DIR="$LOGS/security"
+
 ground() {
   echo
   echo "\$ mvip-ground $*"
@@ -51,6 +56,7 @@ echo "Starting the flight processes on loopback, domain $DOMAIN ($STACK: $DESCRI
 "$BUILD/deployment/launcher/mvip-launch" "$DESCRIPTOR" --domain "$DOMAIN" --run-for "$RUN_FOR" --run-dir "$LOGS" \
   --build-dir "$BUILD" >"$LOGS/launcher.log" 2>&1 &
 PIDS+=($!)
+for _ in $(seq 50); do [ -f "$LOGS/security/permissions.p7s" ] && break; sleep 0.1; done
 sleep 3
 
 ground status

@@ -7,6 +7,7 @@ build="$1"; desc="$2"; domain="$3"; label="$4"
 run=${MVIP_MEASURE_DIR:-/tmp/mvip-measure}/run-$label; rm -rf "$run"; mkdir -p "$run"
 launch=$(find "$build" -name mvip-launch -type f | head -1)
 ground=$(find "$build" -name mvip-ground -type f | head -1)
+export MVIP_SECURITY=on MVIP_SECURITY_DIR="$run/security"  # the launcher's identities (docs/security.md)
 "$launch" "$desc" --domain "$domain" --run-dir "$run" --build-dir "$build" > "$run/launch.out" 2>&1 &
 lp=$!
 sleep 10

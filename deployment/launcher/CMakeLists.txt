@@ -6,7 +6,7 @@ file(GLOB MVIP_DEPLOYMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 list(FILTER MVIP_DEPLOYMENT_SOURCES EXCLUDE REGEX "_main\\.cpp$")
 add_library(mvip_deployment STATIC ${MVIP_DEPLOYMENT_SOURCES})
 target_include_directories(mvip_deployment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mvip_deployment PUBLIC mvip_runtime yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(mvip_deployment PUBLIC mvip_runtime mvip_pki yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_definitions(mvip_deployment PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds")
 
 add_executable(mvip-host src/host_main.cpp)
@@ -17,6 +17,7 @@ target_link_libraries(mvip-launch PRIVATE mvip_deployment)
 target_compile_definitions(mvip-launch PRIVATE MVIP_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 mvip_add_test(NAME mvip_deployment_tests SOURCES test/descriptor_test.cpp test/plan_test.cpp test/supervisor_test.cpp
+              test/security_plan_test.cpp
               LIBS mvip_deployment LABELS unit TIMEOUT 30)
 target_compile_definitions(mvip_deployment_tests PRIVATE MVIP_DEPLOYMENT_DIR="${MVIP_DEPLOYMENT_DIR}")
 add_subdirectory(integration)

@@ -4,6 +4,9 @@
 # the reader prints each sample as it arrives and checks it bit for bit.
 #   demo.sh BUILD_DIR [--domain N] [--type IdlTypeName]
 set -euo pipefail
+# Type by type on the plain bus (the wire format, what docs/interop.md is
+# about); the secured crossing is tests/security (docs/security.md).
+export MVIP_SECURITY=off
 build=${1:?usage: demo.sh BUILD_DIR [--domain N] [--type IdlTypeName]}
 shift
 domain=${MVIP_DDS_DOMAIN:-5}

@@ -25,6 +25,9 @@
 # CAP_SYS_NICE; without it the launcher reports the refusal and the rows say
 # so. Environment: MVIP_BENCH_RT_PRIORITY (80), MVIP_BENCH_RT_CPUS (the last CPU).
 set -euo pipefail
+# The probe and ping-pong tools, like the descriptors below, run without DDS
+# Security (the explicit opt-out): the loop figures stay comparable.
+export MVIP_SECURITY=off
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="$ROOT/build"
@@ -110,6 +113,9 @@ write_descriptor() {  # write_descriptor FILE STACK PLACEMENT SCHEDULING TRANSPO
   [[ "$transport" == shm* || "$transport" == iceoryx ]] && shm=true
   {
     echo "name: bench-$stack-$placement-$scheduling-$transport"
+    # The loop figures stay comparable with the earlier tables: the bus
+    # without DDS Security (its cost: docs/security.md).
+    echo "security: off"
     echo "computers: [{name: sim, loopback: true}]"
     echo "partitions:"
     echo "  - {name: loop, computer: sim, dds: $stack, domain: $domain, shared_memory: $shm$rt}"

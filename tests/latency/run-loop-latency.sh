@@ -8,6 +8,9 @@
 # itself (--run-for) and is killed on exit whatever happens.
 # Environment: MVIP_LATENCY_DOMAIN (default 16), MVIP_LATENCY_JSON=1 for JSON.
 set -euo pipefail
+# The bare and seam figures are of the bus without DDS Security, as before
+# (its cost: docs/security.md): the explicit opt-out for every process here.
+export MVIP_SECURITY=off
 
 build=${1:-build}
 seconds=${2:-60}

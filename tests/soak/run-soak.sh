@@ -59,6 +59,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
+# DDS Security: the launcher makes the identities in $OUT/run/security; the
+# console and the recorder use theirs from there (docs/security.md).
+export MVIP_SECURITY=on MVIP_SECURITY_DIR="$OUT/run/security"
 ground() { "$BUILD/ground/console/mvip-ground" "$@" --dds "$GROUND_DDS" --domain "$DOMAIN"; }
 command_mode() {  # command_mode MODE: one command, its exit code in commands.tsv
   local rc=0 t

@@ -142,7 +142,7 @@ Descriptor parse_descriptor(const std::string& yaml_text, const std::string& sou
     throw DescriptorError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   const Fields top(root, source, "the descriptor");
-  top.only({"name", "platform", "computers", "partitions", "processes"});
+  top.only({"name", "platform", "computers", "partitions", "processes", "security", "replay_domain"});
   Descriptor d;
   d.source = source;
   d.name = top.text("name");
@@ -150,6 +150,10 @@ Descriptor parse_descriptor(const std::string& yaml_text, const std::string& sou
   d.computers = read_list<Computer>(top, "computers", "computer", read_computer);
   d.partitions = read_list<Partition>(top, "partitions", "partition", read_partition);
   d.processes = read_list<ProcessSpec>(top, "processes", "process", read_process);
+  const auto security = top.text("security", "on");
+  if (security != "on" && security != "off") top.fail("security", "'" + security + "' is not on or off");
+  d.security = security == "on";
+  if (auto v = top.optional_integer("replay_domain", 0, 232)) d.replay_domain = static_cast<std::uint32_t>(*v);
   validate_references(d, root);
   return d;
 }

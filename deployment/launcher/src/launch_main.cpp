@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.add_option("--build-dir", o.build_dir, "where the mvip-* executables are")->capture_default_str();
   app.add_option("--grace-ms", o.grace_ms, "on shutdown, time each process has after SIGTERM before SIGKILL")
       ->capture_default_str();
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security identities (made or renewed by mvip-pki; default: RUN_DIR/security)");
   app.add_flag("--dry-run", o.dry_run, "print the plan and exit");
   app.add_flag("--dds-config-only", o.dds_config_only,
                "write the computer's DDS configuration (e.g. for a ground console) to --run-dir, print the paths, exit");

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "mvip/deployment/identities.hpp"
 #include "mvip/deployment/log_tail.hpp"
 #include "mvip/deployment/process_limits.hpp"
 #include "mvip/deployment/supervisor.hpp"
@@ -118,6 +119,7 @@ int write_dds_config(const LaunchPlan& plan, const LaunchOptions& o) {
 int launch(const LaunchOptions& o) {
   LaunchPlan plan;
   std::string run_dir;
+  std::vector<std::string> pki_made;
   try {
     const auto descriptor = load_descriptor(o.descriptor);
     run_dir = o.dry_run ? (o.run_dir.empty() ? "RUN_DIR" : o.run_dir) : make_run_dir(o.run_dir);
@@ -125,7 +127,12 @@ int launch(const LaunchOptions& o) {
     PlanOptions po{o.computer, o.domain, o.run_for_s, run_dir, MVIP_DDS_CONFIG_DIR,
                    [&](const std::string& exe) { return only_plan ? exe : runtime::find_executable(o.build_dir, exe); },
                    o.dds_config_only};
+    po.security_dir = o.security_dir;
     plan = build_plan(descriptor, po);
+    // Before any process: each refuses to start without its identity.
+    if (!plan.security_dir.empty() && !o.dry_run) {
+      pki_made = pki::ensure_pki(plan.security_dir, identities_for(descriptor, o.domain));
+    }
   } catch (const std::exception& e) {
     std::cerr << "mvip-launch: " << e.what() << std::endl;
     return 2;
@@ -134,8 +141,11 @@ int launch(const LaunchOptions& o) {
     std::cout << describe(plan);
     return 0;
   }
+  for (const auto& line : pki_made) say("mvip-pki: " + line);
   if (o.dds_config_only) return write_dds_config(plan, o);
   say("run directory " + run_dir + " (logs, DDS configuration, status.json)");
+  say(plan.security_dir.empty() ? "DDS Security off (the descriptor says security: off)"
+                                : "DDS Security on: identities in " + plan.security_dir);
   return supervise(std::move(plan), o, run_dir);
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mvip/deployment/dds_profiles.hpp"
+#include "mvip/deployment/identities.hpp"
 
 namespace mvip::deployment {
 namespace {
@@ -116,7 +117,7 @@ ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const Pla
   p.argv = {o.locate(hosted ? "mvip-host" : "mvip-" + spec.components.front().component)};
   const auto domain = o.domain.value_or(partition.domain);
   p.argv.insert(p.argv.end(), {"--dds", partition.dds, "--domain", std::to_string(domain), "--name",
-                               hosted ? spec.name : spec.components.front().component});
+                               participant_name(spec)});
   if (!d.platform_file.empty()) p.argv.insert(p.argv.end(), {"--platform", d.platform_file});
   if (o.run_for_s > 0) p.argv.insert(p.argv.end(), {"--run-for", fixed(o.run_for_s)});
   for (const auto& c : spec.components) {
@@ -130,6 +131,12 @@ ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const Pla
     std::string joined;
     for (const auto& name : partition.dds_partitions) joined += (joined.empty() ? "" : ",") + name;
     p.env.emplace_back("MVIP_DDS_PARTITIONS", joined);
+  }
+  if (d.security) {
+    p.env.emplace_back("MVIP_SECURITY", "on");
+    p.env.emplace_back("MVIP_SECURITY_DIR", o.security_dir.empty() ? o.run_dir + "/security" : o.security_dir);
+  } else {
+    p.env.emplace_back("MVIP_SECURITY", "off");  // the descriptor's explicit choice
   }
   p.cpus = partition.cpus;
   p.priority = partition.priority;
@@ -147,6 +154,7 @@ ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const Pla
 LaunchPlan build_plan(const Descriptor& d, const PlanOptions& o) {
   if (o.computer) d.computer(*o.computer);  // throws naming an unknown computer
   LaunchPlan plan;
+  if (d.security) plan.security_dir = o.security_dir.empty() ? o.run_dir + "/security" : o.security_dir;
   const auto peers = peer_addresses(d);
   for (const auto& c : d.computers) {
     if (c.loopback() || (o.computer && *o.computer != c.name)) continue;
@@ -177,6 +185,8 @@ LaunchPlan build_plan(const Descriptor& d, const PlanOptions& o) {
 
 std::string describe(const LaunchPlan& plan) {
   std::ostringstream s;
+  s << (plan.security_dir.empty() ? std::string("security off\n")
+                                  : "security on: identities in " + plan.security_dir + " (made or checked by mvip-pki)\n");
   for (const auto& f : plan.files) s << "write " << f.path << "\n";
   for (const auto& p : plan.processes) {
     s << "process " << p.name << " on " << p.computer << ":";

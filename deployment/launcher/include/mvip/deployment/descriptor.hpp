@@ -73,6 +73,12 @@ struct Descriptor {
   std::vector<Computer> computers;
   std::vector<Partition> partitions;
   std::vector<ProcessSpec> processes;
+  // DDS Security on every participant (docs/security.md); off only when the
+  // descriptor says `security: off`.
+  bool security = true;
+  // The only domain the replay identity may join; empty: the first
+  // partition's domain + 1.
+  std::optional<std::uint32_t> replay_domain;
 
   const Computer& computer(const std::string& name) const;    // throws DescriptorError
   const Partition& partition(const std::string& name) const;  // throws DescriptorError

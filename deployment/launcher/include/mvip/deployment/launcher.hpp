@@ -23,6 +23,10 @@ struct LaunchOptions {
   // Write the chosen computer's DDS configuration to run_dir and exit: what
   // a ground console (or any tool) on that computer points MVIP_FASTDDS_PROFILE at.
   bool dds_config_only = false;
+  // The DDS Security folder (docs/security.md): made by mvip-pki when
+  // missing, its identities renewed when missing or expiring; empty:
+  // RUN_DIR/security.
+  std::string security_dir;
 };
 
 // Exit codes: 0 stopped cleanly (signal, or every process exited 0), 1 a

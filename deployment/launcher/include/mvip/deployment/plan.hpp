@@ -46,6 +46,9 @@ struct ConfigFile {
 struct LaunchPlan {
   std::vector<ConfigFile> files;      // written before any process starts
   std::vector<ProcessPlan> processes;  // in start order; stopped in reverse
+  // The DDS Security folder every process reads (MVIP_SECURITY_DIR), which
+  // the launcher makes or checks with mvip-pki first; empty: security off.
+  std::string security_dir;
 };
 
 struct PlanOptions {
@@ -58,6 +61,7 @@ struct PlanOptions {
   std::function<std::string(const std::string&)> locate;
   bool dds_config_only = false;  // a computer that hosts no process (a ground station) is no error
   std::string roudi_executable = "/usr/bin/iox-roudi";  // Debian package iceoryx
+  std::string security_dir;  // empty: RUN_DIR/security (when the descriptor has security on)
 };
 
 // Throws DescriptorError for an unknown computer, or one that hosts nothing

@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "mvip/pki/pki.hpp"
 
 namespace mvip::integration {
 namespace {
@@ -32,6 +36,23 @@ std::string tail_of(const std::string& path, std::size_t max_bytes) {
   return all.size() > max_bytes ? "..." + all.substr(all.size() - max_bytes) : all;
 }
 
+pki::PkiSpec identities(const FlightSystemSpec& spec) {
+  using bus::Role;
+  pki::PkiSpec out;
+  const std::vector<std::uint32_t> live = {spec.domain};
+  const std::uint32_t replay = spec.replay_domain.value_or(spec.domain + 1);
+  for (const auto& component : spec.components) {
+    const auto role = bus::parse_role(component);
+    if (!role) throw std::invalid_argument("component '" + component + "' has no bus role");
+    out.identities.push_back({component, {*role}, live});
+  }
+  out.identities.push_back({"it_probe", {Role::kGround, Role::kRecorder}, live});
+  out.identities.push_back({"console", {Role::kGround}, live});
+  out.identities.push_back({"recorder", {Role::kRecorder}, {spec.domain, replay}});
+  out.identities.push_back({"replay", {Role::kReplay}, {replay}});
+  return out;
+}
+
 }  // namespace
 
 std::string read_text(const std::string& path) {
@@ -48,8 +69,13 @@ FlightSystem::FlightSystem(FlightSystemSpec spec) : spec_(std::move(spec)) {
                  .string();
   fs::remove_all(log_dir_);
   fs::create_directories(log_dir_);
+  security_dir_ = log_dir_ + "/security";
+  pki::ensure_pki(security_dir_, identities(spec_));
+  ::setenv("MVIP_SECURITY", "on", 1);
+  ::setenv("MVIP_SECURITY_DIR", security_dir_.c_str(), 1);
   for (const auto& component : spec_.components) {
     runtime::ChildSpec child;
+    child.env = {{"MVIP_SECURITY", "on"}, {"MVIP_SECURITY_DIR", security_dir_}};
     child.argv = {runtime::find_executable(MVIP_BUILD_DIR, "mvip-" + component)};
     for (auto& a : component_args(spec_, component, stack_of(component))) child.argv.push_back(std::move(a));
     child.log_path = log_dir_ + "/" + component + ".log";

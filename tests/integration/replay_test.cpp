@@ -54,6 +54,7 @@ TEST_P(CrossVendorReplay, ReplayedArchiveIsIdenticalToTheLiveOne) {
   {
     FlightSystemSpec spec;
     spec.domain = c.live_domain;
+    spec.replay_domain = c.replay_domain;
     spec.default_stack = c.live_stack;
     spec.stacks = c.split;
     RunningSystem s(spec, c.live_stack);

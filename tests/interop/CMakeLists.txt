@@ -109,3 +109,4 @@ mvip_add_test(NAME interop_checks_test
   SOURCES fixtures_test.cpp confinement_refusal_test.cpp
   LIBS mvip_interop_fixtures mvip_bus
   LABELS interop TIMEOUT 30)
+mvip_default_test_security()

@@ -48,8 +48,11 @@ bool ground_mode(int domain, const std::string& mode) {
 
 LoopRun run_loop(bool colocated, int domain) {
   TempDir dir(colocated ? "loop-colocated" : "loop-split");
-  Launch launch({dir.write("loop.yaml", descriptor(colocated)), dir.path() + "/run",
-                 {"--domain", std::to_string(domain), "--run-for", "120"}, {}, {}});
+  const std::string yaml = dir.write("loop.yaml", descriptor(colocated));
+  secure_test_run(dir.path() + "/security", yaml, static_cast<std::uint32_t>(domain));
+  Launch launch({yaml, dir.path() + "/run",
+                 {"--domain", std::to_string(domain), "--run-for", "120", "--security-dir", dir.path() + "/security"},
+                 {}, {}});
   integration::PlatformProbe probe("fast", static_cast<std::uint32_t>(domain));
   LoopRun run;
   auto fail = [&](const std::string& why) {

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "mvip/deployment/identities.hpp"
+
 namespace mvip::deployment::testing {
 namespace {
 
@@ -108,6 +110,15 @@ bool eventually(const std::function<bool()>& done, std::chrono::milliseconds tim
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return true;
+}
+
+void secure_test_run(const std::string& dir, const std::string& descriptor, std::optional<std::uint32_t> domain) {
+  auto spec = identities_for(load_descriptor(descriptor), domain);
+  const auto probe_domains = spec.identities.front().domains;
+  spec.identities.push_back({"it_probe", {bus::Role::kGround, bus::Role::kRecorder}, probe_domains});
+  pki::ensure_pki(dir, spec);
+  ::setenv("MVIP_SECURITY", "on", 1);
+  ::setenv("MVIP_SECURITY_DIR", dir.c_str(), 1);
 }
 
 }  // namespace mvip::deployment::testing

@@ -71,6 +71,13 @@ struct ToolResult {
 ToolResult run_tool(std::vector<std::string> argv, std::chrono::milliseconds timeout, const Env& env = {},
                     const std::vector<std::string>& prefix = {});
 
+// DDS Security for a launch the test talks to (docs/security.md): makes
+// `dir` with the identities of `descriptor` (on `domain`) and of the test's
+// probe ("it_probe", which reads and commands), and points this process's
+// environment at it, so that the test's participants and the tools it runs
+// (mvip-ground) use it. Pass `--security-dir dir` to every launcher.
+void secure_test_run(const std::string& dir, const std::string& descriptor, std::optional<std::uint32_t> domain);
+
 bool pid_gone(pid_t pid);    // no such process (a zombie counts as alive)
 bool group_gone(pid_t pgid); // no process left in the group
 

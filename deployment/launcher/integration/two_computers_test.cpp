@@ -98,9 +98,13 @@ TEST(TwoComputers, LoopClosesAcrossComputersAndEachLinkCutEndsSafely) {
   }
   TempDir dir("two-computers");
   const std::string descriptor = dir.write("two-computers.yaml", descriptor_text(*lab));
+  // One security folder for every computer: made once, as an operator would
+  // with mvip-pki init, and handed to each launcher.
+  secure_test_run(dir.path() + "/security", descriptor, std::nullopt);
   auto launch_on = [&](const std::string& computer) {
     return std::make_unique<Launch>(LaunchSpec{descriptor, dir.path() + "/" + computer,
-                                               {"--computer", computer, "--run-for", "140"},
+                                               {"--computer", computer, "--run-for", "140", "--security-dir",
+                                                dir.path() + "/security"},
                                                lab->exec_prefix(computer), {}});
   };
   auto b = launch_on("obc-b");

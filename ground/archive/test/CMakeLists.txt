@@ -24,3 +24,4 @@ foreach(scenario replay_fast_to_cyclone replay_cyclone_to_fast record_kill9 bad_
   add_test(NAME archive_${scenario} COMMAND ${ARCHIVE_SCRIPT} ${scenario} ${ARCHIVE_TOOLS})
   set_tests_properties(archive_${scenario} PROPERTIES LABELS interop TIMEOUT 90 RESOURCE_LOCK mvip_dds_domain_17)
 endforeach()
+mvip_default_test_security()

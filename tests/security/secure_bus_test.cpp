@@ -1,12 +1,16 @@
-// DDS Security on the wire, every stack pair a shipped descriptor can form:
-// the console's ModeCommand reaches health (and its ack comes back) when both
-// hold identities of one CA; a role without the grant cannot even create the
-// writer; a participant without security never matches a secured one.
+// DDS Security on the wire, in one process: the console's ModeCommand
+// reaches health (and its ack comes back) when both hold identities of one
+// CA; a role without the grant cannot even create the writer; a participant
+// without security never matches a secured one. Fast-Fast and both mixed
+// pairs; Cyclone DDS 0.10 takes one identity per domain and process, so the
+// Cyclone-Cyclone pair is the flight system of the outsider test (separate
+// processes), and here the clear refusal of a second identity.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <thread>
 
+#include "mvip/bus/security.hpp"
 #include "security_test_support.hpp"
 
 namespace mvip::security_test {
@@ -100,10 +104,25 @@ TEST_P(SecureBus, AnUnsecuredParticipantNeverMatches) {
   EXPECT_EQ(commands->status().matched_writers, 0);
 }
 
+TEST(SecureBusCyclone, ASecondIdentityInOneProcessAndDomainIsRefusedClearly) {
+  const std::uint32_t domain = kFirstDomain + 1;
+  auto health = bus::create_participant(secured_config(folder().path(), "health", Stack::kCyclone, domain));
+  try {
+    bus::create_participant(secured_config(folder().path(), "console", Stack::kCyclone, domain));
+    ADD_FAILURE() << "a second identity joined the Cyclone domain of this process";
+  } catch (const bus::SecurityError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a process of its own"), std::string::npos) << e.what();
+  }
+  auto plain_config = secured_config(folder().path(), "console", Stack::kCyclone, domain);
+  plain_config.security = false;
+  EXPECT_THROW(bus::create_participant(plain_config), bus::SecurityError);
+  // The same identity again is fine (e.g. a tool's second participant).
+  EXPECT_NO_THROW(bus::create_participant(secured_config(folder().path(), "health", Stack::kCyclone, domain)));
+}
+
 INSTANTIATE_TEST_SUITE_P(
     StackPairs, SecureBus,
     ::testing::Values(Pair{Stack::kFastDds, Stack::kFastDds, kFirstDomain},
-                      Pair{Stack::kCyclone, Stack::kCyclone, kFirstDomain + 1},
                       Pair{Stack::kFastDds, Stack::kCyclone, kFirstDomain + 2},  // mixed-stack.yaml: ground Fast, flight Cyclone
                       Pair{Stack::kCyclone, Stack::kFastDds, kFirstDomain + 3}),
     [](const auto& info) {

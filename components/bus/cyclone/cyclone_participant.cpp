@@ -20,17 +20,28 @@ struct DomainUse {
   dds_entity_t handle = 0;
   std::string xml;
   int participants = 0;
+  std::string identity;  // the first participant's certificate ("" without security)
 };
 std::mutex g_domains_mutex;
 std::map<std::uint32_t, DomainUse> g_domains;
 
-void acquire_domain(std::uint32_t id, const std::string& xml) {
+// Cyclone 0.10 applies the security of a domain's first participant in a
+// process to the others (measured: a second participant with its own
+// identity had its writers refused, one without security was refused): so
+// one identity per domain and process, refused clearly otherwise.
+void acquire_domain(std::uint32_t id, const std::string& xml, const std::string& identity) {
   std::lock_guard lock(g_domains_mutex);
   auto it = g_domains.find(id);
   if (it != g_domains.end()) {
     if (it->second.xml != xml) {
       throw BusError("Cyclone DDS domain " + std::to_string(id) +
                      " already exists in this process with a different configuration; one configuration per domain");
+    }
+    if (it->second.identity != identity) {
+      throw SecurityError("Cyclone DDS domain " + std::to_string(id) + " already has a participant of identity '" +
+                          it->second.identity + "' in this process; Cyclone DDS 0.10 gives every participant of a "
+                          "domain in one process the first one's security, so '" + identity +
+                          "' needs a process of its own");
     }
     ++it->second.participants;
     return;
@@ -42,7 +53,7 @@ void acquire_domain(std::uint32_t id, const std::string& xml) {
                            " was created outside the bus in this process; its configuration is unchecked");
   }
   check(domain, "dds_create_domain", std::to_string(id));
-  g_domains[id] = DomainUse{domain, xml, 1};
+  g_domains[id] = DomainUse{domain, xml, 1, identity};
 }
 
 void release_domain(std::uint32_t id) {
@@ -95,12 +106,18 @@ dds_qos_t* make_qos(const QosSpec& s) {
 
 CycloneParticipant::CycloneParticipant(const ParticipantConfig& config) : config_(config) {
   const CheckedConfig checked = load_confined_config(config.cyclone_uri, config.domain_id);
-  // Per participant, not per domain: co-located participants of one process
-  // share the domain but each has its own identity.
+  // Security goes in the participant's QoS; Cyclone allows one identity per
+  // domain and process (acquire_domain), co-located components share one
+  // participant anyway.
   std::vector<std::pair<std::string, std::string>> security;
-  if (config.security) security = cyclone_security_properties(checked_security_files(config));
+  std::string identity;
+  if (config.security) {
+    const SecurityFiles files = checked_security_files(config);
+    identity = files.certificate;
+    security = cyclone_security_properties(files);
+  }
   if (checked.shared_memory) require_roudi(checked.source);
-  acquire_domain(config.domain_id, checked.xml);
+  acquire_domain(config.domain_id, checked.xml, identity);
   try {
     QosPtr qos(dds_create_qos(), &dds_delete_qos);
     if (!config.name.empty()) dds_qset_entity_name(qos.get(), config.name.c_str());

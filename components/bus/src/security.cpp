@@ -115,6 +115,8 @@ SecurityFiles checked_security_files(const ParticipantConfig& c) {
 }
 
 namespace {
+// Fast DDS 2.9 takes only "file://" (refuses "file:/abs"); Cyclone takes "file:".
+std::string fast_uri(const std::string& path) { return "file://" + path; }
 std::string uri(const std::string& path) { return "file:" + path; }
 }  // namespace
 
@@ -122,13 +124,13 @@ std::vector<std::pair<std::string, std::string>> fastdds_security_properties(con
   const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
   const std::string access = "dds.sec.access.builtin.Access-Permissions.";
   return {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
-          {auth + "identity_ca", uri(f.ca)},
-          {auth + "identity_certificate", uri(f.certificate)},
-          {auth + "private_key", uri(f.private_key)},
+          {auth + "identity_ca", fast_uri(f.ca)},
+          {auth + "identity_certificate", fast_uri(f.certificate)},
+          {auth + "private_key", fast_uri(f.private_key)},
           {"dds.sec.access.plugin", "builtin.Access-Permissions"},
-          {access + "permissions_ca", uri(f.ca)},
-          {access + "governance", uri(f.governance)},
-          {access + "permissions", uri(f.permissions)},
+          {access + "permissions_ca", fast_uri(f.ca)},
+          {access + "governance", fast_uri(f.governance)},
+          {access + "permissions", fast_uri(f.permissions)},
           {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
 }
 

@@ -51,7 +51,8 @@ std::string governance_xml() {
        "xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd\">\n"
     << "  <domain_access_rules>\n"
     << "    <domain_rule>\n"
-    << "      <domains><id_range><min>0</min><max>232</max></id_range></domains>\n"
+    // Cyclone 0.10 refuses a governance naming a domain above 230.
+    << "      <domains><id_range><min>0</min><max>230</max></id_range></domains>\n"
     << "      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>\n"
     << "      <enable_join_access_control>true</enable_join_access_control>\n"
     << "      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>\n"

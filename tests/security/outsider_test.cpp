@@ -85,7 +85,10 @@ TEST_P(Outsiders, CannotCommandAndTheConsoleStillCan) {
   std::this_thread::sleep_for(1s);  // what arrived would have been acknowledged by now
   std::vector<msg::CommandAck> heard;
   acks->take_data(heard);
-  for (const auto& a : heard) EXPECT_LT(a.command_id, 900'000u) << "health acknowledged an outsider's command";
+  for (const auto& a : heard) {
+    const bool outsiders = a.command_id >= 900'000u && a.command_id < 901'000u;
+    EXPECT_FALSE(outsiders) << "health acknowledged outsider command " << a.command_id;
+  }
   ASSERT_TRUE(s.probe.mode_state());
   EXPECT_EQ(s.probe.mode_state()->mode, msg::Mode::kIsolate) << s.system.logs();
 

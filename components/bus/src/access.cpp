@@ -22,15 +22,19 @@ std::vector<TopicAccess> make_table() {
   namespace t = topics;
   using P = Protection;
   return {
-      row(t::kSensorFrame, {R::kPlant}, P::kSign),
-      row(t::kStateEstimate, {R::kSensing}, P::kSign),
-      row(t::kWrenchCommand, {R::kControl}, P::kSign),
-      row(t::kCoilCurrents, {R::kAllocation}, P::kSign),
-      row(t::kStateEstimateMonitor, {R::kSensing}, P::kSign),
-      row(t::kWrenchCommandMonitor, {R::kControl}, P::kSign),
-      row(t::kCoilCurrentsMonitor, {R::kAllocation}, P::kSign),
-      row(t::kPlatformTelemetry, {R::kControl}, P::kSign),
-      row(t::kHealthStatus, kFlight, P::kSign),
+      // Loop and status topics: access-controlled (only their writer's role
+      // matches) but not payload-signed: Fast DDS 2.9 failed to decode SIGN
+      // payloads across processes ("Error decoding encoded payload", every
+      // loop sample lost; docs/security.md).
+      row(t::kSensorFrame, {R::kPlant}, P::kNone),
+      row(t::kStateEstimate, {R::kSensing}, P::kNone),
+      row(t::kWrenchCommand, {R::kControl}, P::kNone),
+      row(t::kCoilCurrents, {R::kAllocation}, P::kNone),
+      row(t::kStateEstimateMonitor, {R::kSensing}, P::kNone),
+      row(t::kWrenchCommandMonitor, {R::kControl}, P::kNone),
+      row(t::kCoilCurrentsMonitor, {R::kAllocation}, P::kNone),
+      row(t::kPlatformTelemetry, {R::kControl}, P::kNone),
+      row(t::kHealthStatus, kFlight, P::kNone),
       // The command path: who commands, who governs, and what they say.
       row(t::kModeCommand, {R::kGround}, P::kEncrypt),
       row(t::kCommandAck, {R::kHealth}, P::kEncrypt),

@@ -24,7 +24,7 @@ std::string env_of(const ProcessPlan& p, const std::string& key) {
 }
 
 PlanOptions options() {
-  return PlanOptions{std::nullopt, std::nullopt, 0.0, "/run", "/dds", [](const std::string& exe) { return exe; }};
+  return PlanOptions{std::nullopt, std::nullopt, 0.0, "/run", MVIP_DEPLOYMENT_DIR "/dds", [](const std::string& exe) { return exe; }};
 }
 
 TEST(SecurityPlan, OnByDefaultEveryProcessGetsTheRunsFolder) {

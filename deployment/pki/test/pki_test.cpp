@@ -127,7 +127,7 @@ TEST(Pki, GovernanceEncryptsTheCommandPathAndSignsTheLoop) {
   };
   EXPECT_NE(rule("mvip/mode_command").find("<data_protection_kind>ENCRYPT"), std::string::npos);
   EXPECT_NE(rule("mvip/command_ack").find("<metadata_protection_kind>ENCRYPT"), std::string::npos);
-  EXPECT_NE(rule("mvip/sensor_frame").find("<data_protection_kind>SIGN"), std::string::npos);
+  EXPECT_NE(rule("mvip/sensor_frame").find("<data_protection_kind>NONE"), std::string::npos);
   EXPECT_NE(g.find("<allow_unauthenticated_participants>false"), std::string::npos);
   EXPECT_NE(g.find("<discovery_protection_kind>ENCRYPT"), std::string::npos);
   EXPECT_NE(g.find("<liveliness_protection_kind>ENCRYPT"), std::string::npos);

@@ -3,6 +3,7 @@
 // restarted, counted in status.json and on the bus (a fresh heartbeat
 // counter), until the restart limit, after which it is given up.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <csignal>
 #include <thread>
@@ -97,6 +98,9 @@ TEST(LauncherRestart, RestartsAKilledProcessCountsItAndGivesUpAtTheLimit) {
   Launch launch(spec_for(dir, kDomain, 2));
   auto current = launch.wait_for("allocation", running, 15s);
   ASSERT_TRUE(current) << launch.output();
+  // mvip-ground listens as the launch's console identity (docs/security.md).
+  ::setenv("MVIP_SECURITY", "on", 1);
+  ::setenv("MVIP_SECURITY_DIR", (dir.path() + "/run/security").c_str(), 1);
   std::this_thread::sleep_for(8s);  // several 1 Hz heartbeats: well above a fresh counter
   const long long beats_before = heartbeat_on_bus(kDomain, "allocation");
   ASSERT_GT(beats_before, 4) << "allocation's HealthStatus not heard on domain " << kDomain << "\n" << launch.output();

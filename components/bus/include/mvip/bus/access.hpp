@@ -21,8 +21,8 @@ namespace mvip::bus {
 enum class Role { kPlant, kSensing, kControl, kAllocation, kHealth, kCalibration, kGround, kRecorder, kReplay };
 
 // How a topic's samples travel (governance data_protection_kind):
-// the command path is encrypted, the loop topics signed (docs/security.md
-// gives the measurement behind the choice).
+// the command path is encrypted; the loop topics NONE (docs/security.md:
+// Fast DDS 2.9 failed to decode SIGN payloads across processes).
 enum class Protection { kNone, kSign, kEncrypt };
 
 struct TopicAccess {

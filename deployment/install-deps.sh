@@ -19,6 +19,8 @@ PACKAGES=(
   # packages pinned by ground/web/package-lock.json, the browser its tests drive,
   # curl for the server's HTTP tests
   libboost-dev nodejs chromium curl
+  # DDS Security: the bus checks identity files and mvip-pki makes them with libcrypto
+  libssl-dev openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # verification and loop-benchmark plots (PNG), namespace tests, network checks

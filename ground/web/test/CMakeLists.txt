@@ -26,3 +26,8 @@ add_test(NAME web_console_http_api
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/http_api_test.sh $<TARGET_FILE:mvip-ground> unused
           ${CMAKE_CURRENT_BINARY_DIR}/http 53)
 set_tests_properties(web_console_http_api PROPERTIES LABELS unit TIMEOUT 60 RESOURCE_LOCK mvip_dds_domain_53)
+
+# The browser test makes its own identities (mvip-pki) and runs secured; the
+# others opt out explicitly, as mvip_add_test's do (docs/security.md, "Tests").
+set_property(TEST web_console_in_a_browser APPEND PROPERTY ENVIRONMENT "MVIP_SECURITY=on")
+mvip_default_test_security()

@@ -11,7 +11,7 @@
 // A screenshot of each step goes to OUT. Every process is bounded (--run-for,
 // --duration) and killed on the way out.
 // usage: node web_console_browser_test.mjs BUILD_DIR SOURCE_DIR OUT_DIR DOMAIN
-import { spawn } from "node:child_process";
+import { execFileSync, spawn } from "node:child_process";
 import { mkdirSync, rmSync } from "node:fs";
 import puppeteer from "puppeteer-core";
 
@@ -20,6 +20,14 @@ rmSync(out, { recursive: true, force: true });
 mkdirSync(out, { recursive: true });
 const children = [];
 const step = (text) => console.log(`[${new Date().toISOString()}] ${text}`);
+const descriptor = `${source}/deployment/sim-single-host.yaml`;
+// Secured as shipped (docs/security.md): the identities of every process of
+// the descriptor, the console's and the recorder's included, are made before
+// anything starts, so that the page's server can join before the flight system.
+const security = `${out}/security`;
+execFileSync(`${build}/deployment/pki/mvip-pki`, ["init", "--dir", security, descriptor, "--domain", domain]);
+process.env.MVIP_SECURITY = "on";
+process.env.MVIP_SECURITY_DIR = security;
 
 function start(name, exe, args) {
   const child = spawn(exe, args, { stdio: ["ignore", "pipe", "pipe"] });
@@ -70,7 +78,7 @@ try {
   await page.goto(`${url}#/browse/mvip.taxonomy:spacecraft/mvip.taxonomy:command-panel`);
   await page.waitForSelector('button[data-command="LEVITATE"]', { timeout: 30000 });
   start("flight system", `${build}/deployment/launcher/mvip-launch`,
-    [`${source}/deployment/sim-single-host.yaml`, "--domain", domain, "--run-for", "90", "--run-dir", `${out}/run`]);
+    [descriptor, "--domain", domain, "--run-for", "90", "--run-dir", `${out}/run`, "--security-dir", security]);
   start("recorder", `${build}/ground/archive/mvip-record`,
     [...dds, "--topics", "platform_telemetry,mode_state,health_status,command_ack,event", "--duration", "85", "-o", `${out}/recording.mvip`]);
   await page.waitForSelector('.mvip-mode[data-mode="LOCKED"]', { timeout: 30000 });

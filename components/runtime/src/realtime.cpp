@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -89,6 +90,11 @@ void prefault_stack() {
 
 }  // namespace
 
+std::optional<int> RealtimeSettings::supervision_priority() const {
+  if (!priority) return std::nullopt;
+  return std::max(1, *priority - kSupervisionBelowLoop);
+}
+
 RealtimeSettings realtime_from_environment() {
   RealtimeSettings s;
   if (const auto p = env("MVIP_RT_PRIORITY"); !p.empty()) s.priority = parse_int(p, "MVIP_RT_PRIORITY", 1, 99);
@@ -140,6 +146,22 @@ RealtimeSettings start_process_realtime(const std::string& process_name) {
   if (!problem.empty()) spdlog::warn("{}: real-time settings optional, running without: {}", process_name, problem);
   spdlog::info("{}: loop threads: {}", process_name, describe(settings));
   return settings;
+}
+
+void start_supervision_realtime(const std::string& process_name, const RealtimeSettings& settings) {
+  const auto priority = settings.supervision_priority();
+  if (!priority) return;
+  // The loops' priority first: a refusal then names the priority the
+  // descriptor asked for; lowering to the supervision priority is always allowed.
+  std::string problem = apply_fifo(*settings.priority);
+  if (problem.empty()) problem = apply_fifo(*priority);
+  if (problem.empty()) {
+    spdlog::info("{}: supervision and DDS threads: SCHED_FIFO {}", process_name, *priority);
+  } else if (settings.required) {
+    throw RealtimeError("main thread: " + problem);
+  } else {
+    spdlog::warn("{}: real-time settings optional, running without: {}", process_name, problem);
+  }
 }
 
 }  // namespace mvip::runtime

@@ -2,6 +2,9 @@
 // typo must not silently mean normal scheduling.
 #include <gtest/gtest.h>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <thread>
@@ -92,6 +95,61 @@ TEST_F(RtEnv, ALoopThreadWhoseOptionalSettingsAreRefusedRunsAndStopsOnRequest) {
     while (cycles == 0) std::this_thread::yield();
   }  // destruction stops and joins
   EXPECT_GT(cycles.load(), 0);
+}
+
+
+TEST(Supervision, RunsTenBelowTheLoopsAndNeverBelowOne) {
+  RealtimeSettings s;
+  EXPECT_FALSE(s.supervision_priority().has_value()) << "no loop priority: normal scheduling everywhere";
+  s.priority = 80;
+  EXPECT_EQ(s.supervision_priority(), 80 - kSupervisionBelowLoop);
+  s.priority = 3;
+  EXPECT_EQ(s.supervision_priority(), 1);
+}
+
+// The calling thread's (policy, priority).
+std::pair<int, int> scheduling_of_this_thread() {
+  int policy = 0;
+  sched_param p{};
+  ::pthread_getschedparam(::pthread_self(), &policy, &p);
+  return {policy, p.sched_priority};
+}
+
+// Where the system grants SCHED_FIFO (root, CAP_SYS_NICE, RLIMIT_RTPRIO) the
+// thread gets it, and a thread it starts afterwards inherits it: what the
+// middleware's threads rely on. Where it does not, a required setting
+// refuses naming the privilege.
+TEST(Supervision, TheCallingThreadGetsItAndThreadsItStartsInheritIt) {
+  RealtimeSettings s;
+  s.priority = 80;
+  std::pair<int, int> own{}, child{};
+  std::string refusal;
+  std::thread([&] {
+    try {
+      start_supervision_realtime("test", s);
+    } catch (const RealtimeError& e) {
+      refusal = e.what();
+      return;
+    }
+    own = scheduling_of_this_thread();
+    std::thread([&] { child = scheduling_of_this_thread(); }).join();
+  }).join();
+  if (!refusal.empty()) {
+    EXPECT_NE(refusal.find("main thread: SCHED_FIFO priority 80 refused"), std::string::npos) << refusal;
+    EXPECT_NE(refusal.find("CAP_SYS_NICE"), std::string::npos) << refusal;
+    return;
+  }
+  EXPECT_EQ(own, std::make_pair(SCHED_FIFO, 70));
+  EXPECT_EQ(child, std::make_pair(SCHED_FIFO, 70));
+}
+
+TEST(Supervision, NothingHappensWithoutALoopPriority) {
+  std::pair<int, int> own{};
+  std::thread([&] {
+    start_supervision_realtime("test", RealtimeSettings{});
+    own = scheduling_of_this_thread();
+  }).join();
+  EXPECT_EQ(own.first, SCHED_OTHER);
 }
 
 }  // namespace

@@ -23,8 +23,12 @@ struct ComponentRegistration {
   std::function<bool()> run_failed;
 };
 
-// The whole main() of `mvip-<registration.name>`: same options, defaults and
-// exit codes as component_main.
+// The whole main() of `mvip-<registration.name>`, so that each component's
+// main.cpp only names its registration:
+//   int main(int argc, char** argv) { return component_main(argc, argv, sensing::registration()); }
+// Exit codes: 0 clean stop (1 when run_failed says so), 2 bad options or
+// configuration, 3 the network configuration is not confined (refused), 4
+// real-time settings required and refused (realtime.hpp), 1 anything else.
 int component_main(int argc, char** argv, const ComponentRegistration& registration);
 
 // The whole main() of a process hosting several components on one

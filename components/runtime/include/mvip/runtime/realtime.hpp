@@ -10,6 +10,14 @@
 // required: a setting the system refuses stops the process from starting
 // (RealtimeError, exit code 4) with a message naming the missing privilege;
 // optional: a warning, and the process runs on without it.
+// Supervision: when the loop threads get a priority, every process's main
+// thread, which does the housekeeping (100 Hz monitor samples, HealthStatus,
+// health's FDIR and mode manager), runs SCHED_FIFO kSupervisionBelowLoop
+// below them, and takes it before the participant exists so that the
+// middleware's threads (which deliver every loop sample and every FDIR
+// input) inherit it: above every normal program, so that a busy one beside
+// the flight software (a browser, a build) delays neither a hop nor FDIR's
+// evidence, and below the loops, so that it never delays a cycle.
 #pragma once
 
 #include <optional>
@@ -25,7 +33,11 @@ struct RealtimeSettings {
   bool lock_memory = false;
   bool required = true;
   bool any() const { return priority.has_value() || !cpus.empty() || lock_memory; }
+  // The main (housekeeping) thread's SCHED_FIFO priority; none without `priority`.
+  std::optional<int> supervision_priority() const;
 };
+
+inline constexpr int kSupervisionBelowLoop = 10;
 
 // A required real-time setting the system refuses.
 class RealtimeError : public std::runtime_error {
@@ -50,6 +62,11 @@ std::string apply_thread_realtime(const RealtimeSettings& settings);
 // environment, the process part applied (a refusal of an optional one
 // logged as a warning), and one info line saying what the loop threads get.
 RealtimeSettings start_process_realtime(const std::string& process_name);
+
+// The calling (main) thread to the supervision priority, when there is one;
+// threads it starts afterwards inherit it. A refusal throws RealtimeError
+// when required, else is logged as a warning.
+void start_supervision_realtime(const std::string& process_name, const RealtimeSettings& settings);
 
 // One line for logs: "SCHED_FIFO 80, cpus 1, mlockall, required" or "normal scheduling".
 std::string describe(const RealtimeSettings& settings);

@@ -52,6 +52,8 @@ cleanup() {
 trap cleanup EXIT
 
 ground() { "$BUILD/ground/console/mvip-ground" "$@" --dds "$GROUND_DDS" --domain "$DOMAIN"; }
+# Secured as shipped: the console uses the identity the launcher makes in the run directory.
+export MVIP_SECURITY=on MVIP_SECURITY_DIR="$OUT/run/security"
 
 "$BUILD/deployment/launcher/mvip-launch" "$DESCRIPTOR" --domain "$DOMAIN" --run-for "$RUN_FOR" \
   --run-dir "$OUT/run" --build-dir "$BUILD" >"$OUT/launcher.log" 2>&1 &

@@ -5,12 +5,19 @@
 #   deployment/run-benchmarks.sh BUILD_DIR loop [run-benchmark.sh options]
 #     the loop benchmark instead (tests/latency/run-benchmark.sh): regenerates
 #     the loop table and plots of docs/performance.md
+#   deployment/run-benchmarks.sh BUILD_DIR web [run-web-bench.sh options]
+#     the web console's benchmark (ground/web/bench/run-web-bench.sh):
+#     regenerates its table in docs/performance.md
 set -euo pipefail
 BUILD="${1:?usage: run-benchmarks.sh BUILD_DIR [flags] | BUILD_DIR loop [options]}"
 shift
 if [ "${1:-}" = loop ]; then
   shift
   exec bash "$(dirname "${BASH_SOURCE[0]}")/../tests/latency/run-benchmark.sh" --build "$BUILD" "$@"
+fi
+if [ "${1:-}" = web ]; then
+  shift
+  exec bash "$(dirname "${BASH_SOURCE[0]}")/../ground/web/bench/run-web-bench.sh" --build "$BUILD" "$@"
 fi
 status=0
 for bench in "$BUILD"/components/*/mvip_*_bench; do

@@ -87,9 +87,9 @@ trap cleanup EXIT
 trap 'exit 130' INT TERM
 
 # Whether the tree is clean is decided before this run touches docs/.
-dirty=""
-[ -n "$(git -C "$ROOT" status --porcelain --untracked-files=no 2>/dev/null)" ] && dirty=" **(dirty tree: uncommitted changes, figures not reproducible from the commit)**"
-commit=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
+. "$ROOT/tests/lib/doc-section.sh"
+doc_provenance "$ROOT"
+dirty=$DOC_DIRTY commit=$DOC_COMMIT
 rm -f "$out"/*.json "$out"/loop-*.png
 
 # ---- the descriptor of one configuration
@@ -274,14 +274,7 @@ section="$work/section.md"
 cp "$section" "$out/loop-benchmark.md"
 
 if [ "$docs" = 1 ]; then
-  doc="$ROOT/docs/performance.md"
-  grep -q '<!-- bench-loop:begin' "$doc" && grep -q '<!-- bench-loop:end -->' "$doc" ||
-    { echo "run-benchmark: $doc has no bench-loop markers; the section is in $out/loop-benchmark.md" >&2; exit 1; }
-  awk -v section="$section" '
-    /<!-- bench-loop:begin/ { while ((getline line < section) > 0) print line; skip = 1; next }
-    /<!-- bench-loop:end -->/ { skip = 0; next }
-    !skip { print }' "$doc" >"$work/performance.md"
-  cp "$work/performance.md" "$doc"
+  doc_replace_section "$ROOT/docs/performance.md" bench-loop "$section" || exit 1
   echo "run-benchmark: docs/performance.md updated (tables between the bench-loop markers), plots in $out" >&2
 fi
 cat "$section"

@@ -3,8 +3,8 @@
 //   1. the command panel: LEVITATE then ISOLATE, each seen reaching
 //      COMPLETED on the page;
 //   2. an Open MCT plot of pose x whose delivered point count grows;
-//   3. a limit: the shipped descriptor shakes the stator at the worst case
-//      from 20 s, so in ISOLATE |x| passes the console's 1 mm warning: the
+//   3. a limit: the stator shakes at the worst case from 40 s (the shipped
+//      descriptor, shake moved), so in ISOLATE |x| passes the console's 1 mm warning: the
 //      panel flags it, and Open MCT's limit evaluator for the point says yellow;
 //   4. a historical range from the archive mvip-record made meanwhile,
 //      served by `mvip-ground serve --archive`, plotted in fixed time.
@@ -12,7 +12,7 @@
 // --duration) and killed on the way out.
 // usage: node web_console_browser_test.mjs BUILD_DIR SOURCE_DIR OUT_DIR DOMAIN
 import { execFileSync, spawn } from "node:child_process";
-import { mkdirSync, rmSync } from "node:fs";
+import { mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import puppeteer from "puppeteer-core";
 
 const [build, source, out, domain] = process.argv.slice(2);
@@ -20,7 +20,14 @@ rmSync(out, { recursive: true, force: true });
 mkdirSync(out, { recursive: true });
 const children = [];
 const step = (text) => console.log(`[${new Date().toISOString()}] ${text}`);
-const descriptor = `${source}/deployment/sim-single-host.yaml`;
+// The shipped descriptor with the worst-case shake from 40 s instead of 20 s:
+// the operator's order is isolate first, then the station may shake
+// (docs/operations.md, "Settled"), and a page slowed by a loaded machine
+// must not turn that into a race with the shake's onset.
+const descriptor = `${out}/sim-single-host.yaml`;
+const shipped = readFileSync(`${source}/deployment/sim-single-host.yaml`, "utf8");
+if (!shipped.includes("worst-case:x@20")) throw new Error("the shipped descriptor no longer shakes from 20 s: update this test");
+writeFileSync(descriptor, shipped.replace("worst-case:x@20", "worst-case:x@40"));
 // Secured as shipped (docs/security.md): the identities of every process of
 // the descriptor, the console's and the recorder's included, are made before
 // anything starts, so that the page's server can join before the flight system.

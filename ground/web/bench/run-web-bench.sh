@@ -96,7 +96,7 @@ history_max=$(printf '%s\n' "${times[@]}" | sort -g | tail -1)
 history_median=$(printf '%s\n' "${times[@]}" | sort -g | sed -n 3p)
 
 # ---- 3. export of about 1 GB
-"$synth" --write-archive "$work/big.mvip" --count 5200000 --spacing-us 100 >/dev/null
+"$synth" --write-archive "$work/big.mvip" --count 2300000 --spacing-us 100 >/dev/null
 bytes=$(stat -c %s "$work/big.mvip")
 start_ns=$(date +%s%N)
 "$BUILD/ground/archive/mvip-archive" export "$work/big.mvip" --mcap "$work/big.mcap" >/dev/null

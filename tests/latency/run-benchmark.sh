@@ -2,7 +2,14 @@
 # run-benchmark.sh: the loop benchmark of docs/performance.md ("./mvip bench loop").
 #
 #   tests/latency/run-benchmark.sh [--build DIR] [--seconds N] [--out DIR] [--no-docs]
-#                                  [--transports chosen|all] [--domain D]
+#                                  [--transports chosen|all] [--domain D] [--security-cost]
+#
+# --security-cost: instead, DDS Security's cost (issue #14): each stack split
+# with default scheduling on its chosen transport, with security off and on
+# with the loop topics' protection none (shipped), sign and encrypt
+# (descriptor `loop_protection`), plus the command round trip (console ->
+# COMPLETED of a LOCK from LOCKED, five times); its tables go between the
+# bench-security markers, its results to OUT/security.
 #
 # For {fast, cyclone} x {split processes, co-located in one mvip-host} x
 # {default scheduling, SCHED_FIFO + affinity} at each stack's chosen
@@ -26,7 +33,8 @@
 # so. Environment: MVIP_BENCH_RT_PRIORITY (80), MVIP_BENCH_RT_CPUS (the last CPU).
 set -euo pipefail
 # The probe and ping-pong tools, like the descriptors below, run without DDS
-# Security (the explicit opt-out): the loop figures stay comparable.
+# Security (the explicit opt-out): the loop figures stay comparable. Only
+# --security-cost turns it on, per configuration.
 export MVIP_SECURITY=off
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -36,6 +44,7 @@ out=""
 docs=1
 transports=all
 domain=17
+security_cost=0
 command_line="tests/latency/run-benchmark.sh $*"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -45,6 +54,7 @@ while [ $# -gt 0 ]; do
     --no-docs) docs=0; shift ;;
     --transports) transports="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
+    --security-cost) security_cost=1; shift ;;
     -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run-benchmark: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -53,6 +63,7 @@ done
 [[ "$transports" == chosen || "$transports" == all ]] || { echo "run-benchmark: --transports chosen|all" >&2; exit 2; }
 build="$(cd "$build" && pwd)"
 out="${out:-$ROOT/docs/performance}"
+[ "$security_cost" = 1 ] && out="$out/security"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 
@@ -68,7 +79,8 @@ all_cyclone="udp iceoryx"
 
 launch="$build/deployment/launcher/mvip-launch"
 tool="$build/tests/latency/mvip-latency"
-for exe in "$launch" "$tool" "$build/deployment/launcher/mvip-host"; do
+pki="$build/deployment/pki/mvip-pki"
+for exe in "$launch" "$tool" "$pki" "$build/deployment/launcher/mvip-host"; do
   [ -x "$exe" ] || { echo "run-benchmark: $exe not built" >&2; exit 2; }
 done
 for exe in gnuplot ddsperf; do
@@ -107,15 +119,15 @@ dds_env() {  # dds_env STACK TRANSPORT: the environment the probe and the launch
   esac
 }
 
-write_descriptor() {  # write_descriptor FILE STACK PLACEMENT SCHEDULING TRANSPORT
-  local file=$1 stack=$2 placement=$3 scheduling=$4 transport=$5 rt="" shm=false
+write_descriptor() {  # write_descriptor FILE STACK PLACEMENT SCHEDULING TRANSPORT SECURITY
+  local file=$1 stack=$2 placement=$3 scheduling=$4 transport=$5 security=$6 rt="" shm=false
   [ "$scheduling" = fifo ] && rt=", priority: $rt_priority, cpus: [$rt_cpus]"
   [[ "$transport" == shm* || "$transport" == iceoryx ]] && shm=true
   {
     echo "name: bench-$stack-$placement-$scheduling-$transport"
     # The loop figures stay comparable with the earlier tables: the bus
-    # without DDS Security (its cost: docs/security.md).
-    echo "security: off"
+    # without DDS Security, unless its cost is measured (--security-cost).
+    if [ "$security" = off ]; then echo "security: off"; else echo "loop_protection: $security"; fi
     echo "computers: [{name: sim, loopback: true}]"
     echo "partitions:"
     echo "  - {name: loop, computer: sim, dds: $stack, domain: $domain, shared_memory: $shm$rt}"
@@ -164,35 +176,44 @@ plot "$1" using 1:2 with steps lw 2
 EOF
 }
 
-run_loop() {  # run_loop STACK PLACEMENT SCHEDULING TRANSPORT
-  local stack=$1 placement=$2 scheduling=$3 transport=$4
-  local id="loop-$stack-$placement-$scheduling-$transport" run="$work/$1-$2-$3-$4"
+run_loop() {  # run_loop STACK PLACEMENT SCHEDULING TRANSPORT [SECURITY]
+  local stack=$1 placement=$2 scheduling=$3 transport=$4 security=${5:-off}
+  local id="loop-$stack-$placement-$scheduling-$transport" run="$work/$1-$2-$3-$4-$security"
+  [ "$security" = off ] || id+="-security-$security"
   mkdir -p "$run"
-  write_descriptor "$run/descriptor.yaml" "$stack" "$placement" "$scheduling" "$transport"
+  write_descriptor "$run/descriptor.yaml" "$stack" "$placement" "$scheduling" "$transport" "$security"
+  local secured=(MVIP_SECURITY=off) label=$transport
+  if [ "$security" != off ]; then  # the launcher's identities, and one for the probe (read-only)
+    secured=(MVIP_SECURITY=on "MVIP_SECURITY_DIR=$run/security")
+    label="$transport, security $security"
+    "$pki" init --dir "$run/security" "$run/descriptor.yaml" >/dev/null
+    "$pki" add --dir "$run/security" --name latency --roles recorder --domain "$domain" >/dev/null
+  fi
   local expected=5
   [ "$placement" = colocated ] && expected=3
   echo "run-benchmark: $id (${seconds} s)" >&2
   # shellcheck disable=SC2046
   env $(dds_env "$stack" "$transport") "$launch" "$run/descriptor.yaml" --run-dir "$run" --build-dir "$build" \
-    --run-for "$(awk "BEGIN{print $seconds + 60}")" >"$run/launcher.log" 2>&1 &
+    --security-dir "$run/security" --run-for "$(awk "BEGIN{print $seconds + 60}")" >"$run/launcher.log" 2>&1 &
   launcher_pid=$!
   local watch=()
   for p in $(wait_for_pids "$run/status.json" "$expected"); do watch+=(--watch "$p"); done
   if [ "$transport" = iceoryx ]; then  # the probe is a RouDi client too
     for _ in $(seq 1 150); do ss -xl 2>/dev/null | grep -q ' /tmp/roudi ' && break; sleep 0.1; done
   fi
-  local tags=(--tag "stack=$stack" --tag "placement=$placement" --tag "scheduling=$scheduling" --tag "transport=$transport")
+  local tags=(--tag "stack=$stack" --tag "placement=$placement" --tag "scheduling=$scheduling" --tag "transport=$label")
   # shellcheck disable=SC2046
-  if ! env $(dds_env "$stack" "$transport") "$tool" loop --dds "$stack" --domain "$domain" --duration "$seconds" --json \
+  if ! env "${secured[@]}" $(dds_env "$stack" "$transport") "$tool" loop --dds "$stack" --domain "$domain" --duration "$seconds" --json \
       "${watch[@]}" --cdf "$work/$id.cdf" "${tags[@]}" >"$out/$id.json" 2>"$run/probe.err"; then
     # a row that says why, not a hole in the table (the logs stay in $run)
     local why
     why=$(tail -1 "$run/probe.err" | sed 's/"/'"'"'/g; s/^mvip-latency: //')
     printf '{"kind": "loop", "error": "%s (logs: %s)", "tags": {"stack": "%s", "placement": "%s", "scheduling": "%s", "transport": "%s"}}\n' \
-      "$why" "$run" "$stack" "$placement" "$scheduling" "$transport" >"$out/$id.json"
+      "$why" "$run" "$stack" "$placement" "$scheduling" "$label" >"$out/$id.json"
     printf '# latency_us fraction (no samples: the configuration failed)\n1 0\n' >"$work/$id.cdf"
     echo "run-benchmark: $id failed: $why" >&2
   fi
+  [ "$security_cost" = 1 ] && command_round_trips "$stack" "$label" "$run" "${secured[@]}"
   kill -TERM "$launcher_pid" 2>/dev/null || true
   wait "$launcher_pid" 2>/dev/null || true
   launcher_pid=""
@@ -230,6 +251,21 @@ run_ddsperf() {  # Cyclone's own tool, two processes, the project's loopback pro
     2>"$work/ddsperf.err" || failed_result ddsperf "$(tail -1 "$work/ddsperf.err")" cyclone udp "" >"$out/floor-ddsperf.json"
 }
 
+# command_round_trips STACK LABEL RUN ENV...: five LOCKs from LOCKED with the
+# console (its identity from the launcher's folder), the time of each
+# COMPLETED as mvip-ground prints it; one table row into $work/commands.md.
+command_round_trips() {
+  local stack=$1 label=$2 run=$3 times=()
+  shift 3
+  for _ in 1 2 3 4 5; do
+    local t
+    t=$(env "$@" "$build/ground/console/mvip-ground" mode lock --dds "$stack" --domain "$domain" 2>&1 |
+        sed -n 's/^+\([0-9.]*\) s COMPLETED.*/\1/p' | head -1)
+    times+=("${t:-failed}")
+  done
+  echo "| $stack | $label | ${times[*]} |" >>"$work/commands.md"
+}
+
 failed_result() {  # failed_result KIND WHY STACK TRANSPORT EXTRA_JSON: a result that says why it has no figures
   printf '{"kind": "%s", %s"error": "%s", "tags": {"stack": "%s", "transport": "%s"}}\n' \
     "$1" "$5" "$(echo "$2" | sed 's/"/'"'"'/g; s/^mvip-latency: //')" "$3" "$4"
@@ -239,6 +275,31 @@ failed_result() {  # failed_result KIND WHY STACK TRANSPORT EXTRA_JSON: a result
 
 load=$(cut -d' ' -f1-3 /proc/loadavg)
 started=$(date -u '+%Y-%m-%d %H:%M UTC')
+
+if [ "$security_cost" = 1 ]; then
+  for stack in fast cyclone; do
+    chosen_var="chosen_$stack"
+    for security in off none sign encrypt; do run_loop "$stack" split default "${!chosen_var}" "$security"; done
+  done
+  section="$work/section.md"
+  {
+    echo "<!-- bench-security:begin (generated by tests/latency/run-benchmark.sh --security-cost: do not edit by hand) -->"
+    echo "Command: \`$command_line\`, commit \`$commit\`$dirty, $started, ${seconds} s per configuration,"
+    echo "$cpus CPUs, load average at start $load (1/5/15 min)."
+    echo
+    "$tool" table "$out"/loop-*.json | sed '/^Vendor floor/,$d'
+    echo "Command round trip, console -> COMPLETED of a LOCK from LOCKED (s, five in a row):"
+    echo
+    echo "| stack | transport and security | round trips |"
+    echo "|---|---|---|"
+    cat "$work/commands.md"
+    echo "<!-- bench-security:end -->"
+  } >"$section"
+  cp "$section" "$out/security-benchmark.md"
+  [ "$docs" = 1 ] && { doc_replace_section "$ROOT/docs/performance.md" bench-security "$section" || exit 1; }
+  cat "$section"
+  exit 0
+fi
 
 for stack in fast cyclone; do
   chosen_var="chosen_$stack"; all_var="all_$stack"

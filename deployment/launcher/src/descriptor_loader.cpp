@@ -142,7 +142,7 @@ Descriptor parse_descriptor(const std::string& yaml_text, const std::string& sou
     throw DescriptorError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   const Fields top(root, source, "the descriptor");
-  top.only({"name", "platform", "computers", "partitions", "processes", "security", "replay_domain"});
+  top.only({"name", "platform", "computers", "partitions", "processes", "security", "loop_protection", "replay_domain"});
   Descriptor d;
   d.source = source;
   d.name = top.text("name");
@@ -153,6 +153,10 @@ Descriptor parse_descriptor(const std::string& yaml_text, const std::string& sou
   const auto security = top.text("security", "on");
   if (security != "on" && security != "off") top.fail("security", "'" + security + "' is not on or off");
   d.security = security == "on";
+  const auto protection = top.text("loop_protection", "none");
+  if (protection == "sign") d.loop_protection = bus::Protection::kSign;
+  else if (protection == "encrypt") d.loop_protection = bus::Protection::kEncrypt;
+  else if (protection != "none") top.fail("loop_protection", "'" + protection + "' is not none, sign or encrypt");
   if (auto v = top.optional_integer("replay_domain", 0, 232)) d.replay_domain = static_cast<std::uint32_t>(*v);
   validate_references(d, root);
   return d;

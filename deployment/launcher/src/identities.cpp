@@ -29,6 +29,7 @@ std::uint32_t replay_domain(const Descriptor& d, std::optional<std::uint32_t> do
 
 pki::PkiSpec identities_for(const Descriptor& d, std::optional<std::uint32_t> domain_override) {
   pki::PkiSpec spec;
+  spec.loop_protection = d.loop_protection;
   for (const auto& process : d.processes) {
     pki::IdentitySpec id{participant_name(process), {}, {domain_override.value_or(d.partition(process.partition).domain)}};
     for (const auto& c : process.components) {

@@ -47,6 +47,20 @@ TEST(SecurityPlan, OffOnlyWhenTheDescriptorSaysSo) {
   EXPECT_THROW(parse_descriptor(std::string(kDescriptor) + "security: maybe\n", "s.yaml"), DescriptorError);
 }
 
+TEST(SecurityPlan, LoopProtectionIsNoneUnlessTheDescriptorChoosesAndABadValueIsNamed) {
+  EXPECT_EQ(identities_for(parse_descriptor(kDescriptor, "s.yaml"), std::nullopt).loop_protection, bus::Protection::kNone);
+  const auto encrypted = parse_descriptor(std::string(kDescriptor) + "loop_protection: encrypt\n", "s.yaml");
+  EXPECT_EQ(identities_for(encrypted, std::nullopt).loop_protection, bus::Protection::kEncrypt);
+  EXPECT_EQ(parse_descriptor(std::string(kDescriptor) + "loop_protection: sign\n", "s.yaml").loop_protection,
+            bus::Protection::kSign);
+  try {
+    parse_descriptor(std::string(kDescriptor) + "loop_protection: scramble\n", "s.yaml");
+    FAIL() << "an unknown protection was accepted";
+  } catch (const DescriptorError& e) {
+    EXPECT_NE(std::string(e.what()).find("'scramble' is not none, sign or encrypt"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SecurityPlan, OneIdentityPerParticipantWithItsComponentsRoles) {
   const auto spec = identities_for(parse_descriptor(kDescriptor, "s.yaml"), std::nullopt);
   ASSERT_EQ(spec.identities.size(), 5u);  // health, flight-loop, console, recorder, replay

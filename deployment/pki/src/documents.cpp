@@ -43,7 +43,7 @@ void domains(std::ostringstream& s, const std::vector<std::uint32_t>& ids, const
 
 }  // namespace
 
-std::string governance_xml() {
+std::string governance_xml(bus::Protection loop_protection) {
   std::ostringstream s;
   s << kHeader
     << "<!-- written by mvip-pki from components/bus access_table(); do not edit -->\n"
@@ -59,7 +59,9 @@ std::string governance_xml() {
     << "      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>\n"
     << "      <rtps_protection_kind>NONE</rtps_protection_kind>\n"
     << "      <topic_access_rules>\n";
-  for (const auto& row : bus::access_table()) topic_rule(s, row.topic.name, row.protection);
+  for (const auto& row : bus::access_table()) {
+    topic_rule(s, row.topic.name, row.protection == bus::Protection::kNone ? loop_protection : row.protection);
+  }
   // No catch-all rule: a topic outside the catalogue has no rule, and both
   // stacks refuse its endpoints (Fast DDS 2.9 may match a "*" rule first).
   s << "      </topic_access_rules>\n"

@@ -169,7 +169,7 @@ std::vector<std::string> ensure_pki(const std::string& dir, const PkiSpec& spec)
     }
   }
   const auto now = Clock::now();
-  const std::string governance = governance_xml();
+  const std::string governance = governance_xml(spec.loop_protection);
   const std::string permissions = permissions_xml(grants, now - std::chrono::hours(1), now + std::chrono::hours(24 * spec.validity_days));
   write_text(dir + "/governance.xml", governance);
   write_text(dir + "/permissions.xml", permissions);

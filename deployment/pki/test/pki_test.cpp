@@ -119,7 +119,7 @@ TEST(Pki, PermissionsFollowTheAccessTable) {
   EXPECT_NE(console.find("<domains><id>5</id></domains>"), std::string::npos);
 }
 
-TEST(Pki, GovernanceEncryptsTheCommandPathAndSignsTheLoop) {
+TEST(Pki, GovernanceEncryptsTheCommandPathAndLeavesTheLoopUnprotectedByDefault) {
   const std::string g = governance_xml();
   const auto rule = [&](const std::string& topic) {
     const auto at = g.find("<topic_expression>" + topic + "</topic_expression>");
@@ -132,6 +132,20 @@ TEST(Pki, GovernanceEncryptsTheCommandPathAndSignsTheLoop) {
   EXPECT_NE(g.find("<discovery_protection_kind>ENCRYPT"), std::string::npos);
   EXPECT_NE(g.find("<liveliness_protection_kind>ENCRYPT"), std::string::npos);
   for (const auto& row : bus::access_table()) EXPECT_FALSE(rule(std::string(row.topic.name)).empty()) << row.topic.name;
+}
+
+TEST(Pki, LoopProtectionChangesOnlyTheTopicsTheTableLeavesUnprotected) {
+  for (const auto p : {bus::Protection::kSign, bus::Protection::kEncrypt}) {
+    const std::string g = governance_xml(p);
+    const auto rule = [&](const std::string& topic) {
+      const auto at = g.find("<topic_expression>" + topic + "</topic_expression>");
+      return g.substr(at, g.find("</topic_rule>", at) - at);
+    };
+    const std::string kind = std::string("<data_protection_kind>") + bus::to_string(p);
+    EXPECT_NE(rule("mvip/sensor_frame").find(kind), std::string::npos) << kind;
+    EXPECT_NE(rule("mvip/coil_currents").find(kind), std::string::npos) << kind;
+    EXPECT_NE(rule("mvip/mode_command").find("<data_protection_kind>ENCRYPT"), std::string::npos);
+  }
 }
 
 TEST(Pki, RefusesBadIdentityNamesAndLeavesTheFolderAlone) {

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "mvip/bus/access.hpp"
+
 namespace mvip::deployment {
 
 // A descriptor that cannot be used; the message names the file, line and key.
@@ -76,6 +78,10 @@ struct Descriptor {
   // DDS Security on every participant (docs/security.md); off only when the
   // descriptor says `security: off`.
   bool security = true;
+  // `loop_protection: none | sign | encrypt` (default none): what the
+  // governance gives the topics the access table leaves unprotected
+  // (docs/security.md, "Cost": what each costs, and why none).
+  bus::Protection loop_protection = bus::Protection::kNone;
   // The only domain the replay identity may join; empty: the first
   // partition's domain + 1.
   std::optional<std::uint32_t> replay_domain;

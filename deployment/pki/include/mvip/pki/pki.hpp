@@ -33,6 +33,10 @@ struct IdentitySpec {
 struct PkiSpec {
   std::vector<IdentitySpec> identities;
   int validity_days = 30;
+  // What the topics the access table leaves unprotected (the loop topics,
+  // their monitors, telemetry, health) get instead: the descriptor's
+  // `loop_protection` (docs/security.md, "Cost").
+  bus::Protection loop_protection = bus::Protection::kNone;
 };
 
 // Makes `dir` hold what the bus reads for every identity on both stacks
@@ -52,7 +56,7 @@ struct CheckReport {
 CheckReport check_pki(const std::string& dir, std::chrono::hours margin = std::chrono::hours(24));
 
 // The documents before signing (tests read them).
-std::string governance_xml();
+std::string governance_xml(bus::Protection loop_protection = bus::Protection::kNone);
 struct Grant {
   std::string subject;  // RFC 2253, as the certificate prints it
   IdentitySpec identity;

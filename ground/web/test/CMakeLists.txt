@@ -9,17 +9,14 @@ add_test(NAME web_console_in_a_browser
   COMMAND ${MVIP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/web_console_browser_test.mjs ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser 52)
 # Serial: the flight processes' SCHED_FIFO loops plus another test's would
-# starve the browser's renderer on two cores.
-# DISABLED until issue #12's FDIR path holds beside a busy non-real-time
-# program: on the idle machine the page reached LEVITATE and ISOLATE COMPLETED
-# and a growing plot, then health emergency-locked 1 s into ISOLATE ("lost
-# sensing: state_estimate silent for 61.56 ms"). The 100 Hz monitor samples
-# FDIR judges silence by are written by the components' housekeeping threads
-# and delivered by middleware threads, all at normal scheduling, so the
-# browser's rendering delays them past the 60 ms bound although the loops
-# (SCHED_FIFO) run on time. The test stays: it is the check for that fix.
+# starve the browser's renderer on two cores. It is also the check that a
+# busy normal program beside the flight software (Chromium rendering Open
+# MCT) delays neither FDIR's evidence nor a loop hop: before the supervision
+# and DDS threads ran at SCHED_FIFO, health emergency-locked here 1 s into
+# ISOLATE ("state_estimate silent for 61.56 ms"; docs/deployment.md,
+# "Real-time settings").
 set_tests_properties(web_console_in_a_browser PROPERTIES LABELS web TIMEOUT 240 RUN_SERIAL TRUE
-  RESOURCE_LOCK mvip_dds_domain_52 DISABLED TRUE)
+  RESOURCE_LOCK mvip_dds_domain_52)
 
 # The server's HTTP API and its answers to bad requests (curl, DDS domain 53).
 add_test(NAME web_console_http_api

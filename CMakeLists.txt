@@ -12,6 +12,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(MVIP_BUILD_TESTS "Build unit, interop and integration tests" ON)
 option(MVIP_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+# The libFuzzer build (tests/fuzz, docs/security.md "Fuzzing"): made by the
+# fuzz_build test with clang into <build>/fuzz, tests and benchmarks off;
+# everything is compiled with the sanitizers and coverage instrumentation,
+# and only the fuzzers and what they link are built (target mvip_fuzzers).
+option(MVIP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(MVIP_FUZZ)
+  add_compile_options(-O1 -gline-tables-only -fno-omit-frame-pointer
+                      -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -113,4 +123,7 @@ add_subdirectory(deployment/pki)
 add_subdirectory(deployment/launcher)
 if(MVIP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(MVIP_FUZZ)
+  add_subdirectory(tests/fuzz/targets)
 endif()

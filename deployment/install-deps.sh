@@ -23,6 +23,8 @@ PACKAGES=(
   libssl-dev openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  # fuzzing (tests/fuzz): clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
+  clang libclang-rt-14-dev
   # verification and loop-benchmark plots (PNG), namespace tests, network checks
   gnuplot-nox iproute2 procps tmux tcpdump
   # soak and hold benchmarks (tests/soak): status parsing, a core kept busy

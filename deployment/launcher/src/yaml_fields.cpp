@@ -17,7 +17,9 @@ Fields::Fields(const YAML::Node& node, std::string source, std::string what)
 
 void Fields::only(std::initializer_list<const char*> allowed) const {
   for (const auto& kv : node_) {
-    const auto key = kv.first.as<std::string>();
+    // as<std::string>() would throw yaml-cpp's bad conversion (found by fuzz_descriptor)
+    if (!kv.first.IsScalar()) fail_at(source_, kv.first, "a key of " + what_ + " is not a plain text");
+    const auto key = kv.first.Scalar();
     bool known = false;
     std::string list;
     for (const char* a : allowed) {

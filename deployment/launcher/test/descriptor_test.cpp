@@ -76,6 +76,12 @@ TEST(Descriptor, ErrorsNameLineAndKey) {
   EXPECT_NE(error_of("a: [").find("d.yaml:"), std::string::npos);
 }
 
+// tests/fuzz/regressions/descriptor: a key that is a list or a mapping.
+TEST(Descriptor, NonTextKeyIsADescriptorError) {
+  EXPECT_EQ(error_of("{[a]: 1}"), "d.yaml:1: a key of the descriptor is not a plain text");
+  EXPECT_NE(error_of(with("{name: b}", "{name: b, {x: 1}: 2}")).find("d.yaml:4: a key of computer 'b'"), std::string::npos);
+}
+
 TEST(Descriptor, SharedMemoryIsABooleanOffByDefault) {
   EXPECT_FALSE(parse_descriptor(kGood, "d.yaml").partition("flight").shared_memory);
   EXPECT_TRUE(parse_descriptor(with("domain: 7,", "domain: 7, shared_memory: true,"), "d.yaml").partition("flight").shared_memory);

@@ -1,8 +1,10 @@
 #include "mvip/pki/pki.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -118,6 +120,18 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+// A whole decimal uint32 (std::stoul threw std::invalid_argument on "x"
+// and wrapped 2^32 to 0; found by fuzz_pki_files).
+std::uint32_t domain_id(const std::string& text, const std::string& file) {
+  std::uint32_t id = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), id);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    throw PkiError(file + ": domain '" + text + "' is not a domain id (a number 0.." +
+                   std::to_string(std::numeric_limits<std::uint32_t>::max()) + ")");
+  }
+  return id;
+}
+
 void save_identity_list(const std::string& dir, const std::vector<IdentitySpec>& ids) {
   std::ostringstream s;
   s << "# name roles domains (written by mvip-pki)\n";
@@ -141,7 +155,7 @@ std::vector<IdentitySpec> load_identity_list(const std::string& dir) {
       if (!role) throw PkiError(dir + kListFile + ": unknown role '" + r + "'");
       id.roles.push_back(*role);
     }
-    for (const auto& d : split(domains)) id.domains.push_back(static_cast<std::uint32_t>(std::stoul(d)));
+    for (const auto& d : split(domains)) id.domains.push_back(domain_id(d, dir + kListFile));
     out.push_back(std::move(id));
   }
   return out;

@@ -143,5 +143,24 @@ TEST(Pki, RefusesBadIdentityNamesAndLeavesTheFolderAlone) {
   EXPECT_EQ(read(f.path + "/permissions.p7s"), before);
 }
 
+// tests/fuzz/regressions/pki_files: a domain in identities.list that is
+// not a number, or does not fit a domain id, is a PkiError naming the file.
+TEST(Pki, BadDomainInTheIdentityListIsAPkiError) {
+  Folder f;
+  fs::create_directories(f.path);
+  for (const char* domains : {"x", "5x", "4294967296", "-1"}) {
+    std::ofstream(f.path + "/identities.list") << "health health " << domains << "\n";
+    try {
+      load_identity_list(f.path);
+      ADD_FAILURE() << domains << " was accepted";
+    } catch (const PkiError& e) {
+      EXPECT_NE(std::string(e.what()).find("identities.list: domain '" + std::string(domains) + "'"), std::string::npos)
+          << e.what();
+    }
+  }
+  std::ofstream(f.path + "/identities.list") << "health health 0,232\n";
+  EXPECT_EQ(load_identity_list(f.path).at(0).domains, (std::vector<std::uint32_t>{0, 232}));
+}
+
 }  // namespace
 }  // namespace mvip::pki

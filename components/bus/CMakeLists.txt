@@ -23,4 +23,7 @@ file(GLOB MVIP_BUS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cp
 if(MVIP_BUS_TESTS)
   mvip_add_test(NAME mvip_bus_tests SOURCES ${MVIP_BUS_TESTS} LIBS mvip_bus LABELS unit TIMEOUT 60)
   target_compile_definitions(mvip_bus_tests PRIVATE MVIP_DDS_CONFIG_DIR="${MVIP_DEPLOYMENT_DIR}/dds")
+  # fastdds_received_bytes_test.cpp drives the Fast DDS backend's private headers
+  target_include_directories(mvip_bus_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fastdds)
+  target_link_libraries(mvip_bus_tests PRIVATE mvip_idl_fastdds)
 endif()

@@ -1,6 +1,7 @@
-// The Fast DDS side of the bus seam on received bytes: the generated
-// PubSubType's deserialize (what a DataReader calls on every sample it
-// takes), then the backend's conversion to the domain type (fast_wire.hpp).
+// The Fast DDS side of the bus seam on received bytes: the backend's type
+// support's deserialize (fast_type_support.hpp, what a DataReader calls on
+// every sample it takes), then its conversion of a received sample to the
+// domain type (fast_wire.hpp from_received).
 // Bad bytes must be refused (deserialize false, or MalformedSample, which
 // the reader counts); what gets through must respect the IDL.
 #include <cstring>
@@ -14,6 +15,7 @@
 #include "telemetryPubSubTypes.h"
 #include "wrench_commandPubSubTypes.h"
 // generated headers first: the conversions name their classes
+#include "fast_type_support.hpp"
 #include "fast_wire.hpp"
 #include "wire_input.hpp"
 
@@ -32,7 +34,7 @@ MVIP_MESSAGE_TYPES(MVIP_FUZZ_FAST_OF)
 
 template <class Domain>
 void receive(mvip::fuzz::Bytes cdr) {
-  typename FastOf<Domain>::PubSub type_support;
+  mvip::bus::fast::CheckedPubSub<typename FastOf<Domain>::PubSub> type_support;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
   if (!cdr.empty()) std::memcpy(payload.data, cdr.data(), cdr.size());
   payload.length = static_cast<std::uint32_t>(cdr.size());
@@ -42,7 +44,7 @@ void receive(mvip::fuzz::Bytes cdr) {
   mvip::fuzz::must_not_throw([&] { deserialized = type_support.deserialize(&payload, &wire); });
   if (!deserialized) return;
   Domain sample;
-  if (mvip::fuzz::rejects_cleanly<mvip::bus::wire::MalformedSample>([&] { mvip::bus::wire::from_wire(wire, sample); })) {
+  if (mvip::fuzz::rejects_cleanly<mvip::bus::wire::MalformedSample>([&] { mvip::bus::wire::from_received(wire, sample); })) {
     return;
   }
   mvip::fuzz::require_valid_sample(sample, "the Fast DDS reader");

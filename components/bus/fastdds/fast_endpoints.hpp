@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fast_core.hpp"
+#include "fast_type_support.hpp"
 #include "mvip/bus/detail/listener_callback.hpp"
 
 namespace mvip::bus::fast {
@@ -26,7 +27,7 @@ template <class Domain, class Wire, class PubSub>
 class FastWriter final : public Writer<Domain> {
  public:
   FastWriter(std::shared_ptr<FastCore> core, const TopicSpec& spec) : core_(std::move(core)), name_(endpoint_name(spec)) {
-    dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new PubSub()));
+    dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new CheckedPubSub<PubSub>()));
     dds::DataWriterQos qos;  // not the publisher's default: no XML default profile leaks in
     apply_qos(qos_for(spec.profile), core_->data_sharing, qos);
     std::lock_guard lock(core_->mutex);
@@ -80,7 +81,7 @@ template <class Domain, class Wire, class PubSub>
 class FastReader final : public Reader<Domain>, private dds::DataReaderListener {
  public:
   FastReader(std::shared_ptr<FastCore> core, const TopicSpec& spec) : core_(std::move(core)), name_(endpoint_name(spec)) {
-    dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new PubSub()));
+    dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new CheckedPubSub<PubSub>()));
     dds::DataReaderQos qos;  // not the subscriber's default (see FastWriter)
     apply_qos(qos_for(spec.profile), core_->data_sharing, qos);
     std::lock_guard lock(core_->mutex);
@@ -156,7 +157,7 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
       return true;
     }
     try {
-      wire::from_wire(wire_, data);
+      wire::from_received(wire_, data);
     } catch (const wire::MalformedSample&) {
       rejected_.fetch_add(1);
       return false;

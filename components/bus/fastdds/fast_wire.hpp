@@ -53,4 +53,18 @@ MVIP_MESSAGE_TYPES(MVIP_FAST_STRUCT_COPIES)
 #undef MVIP_FAST_FROM_WIRE_FIELD
 #undef MVIP_FAST_TO_WIRE_FIELD
 
+// A received sample in the domain type. The generated deserialize does not
+// hold a sequence to its IDL bound (17 fault codes arrive as 17; Cyclone
+// refuses them), so a sample over a bound is malformed like an enum out of
+// range: the reader drops and counts it (found by fuzz_wire_fastdds).
+template <class W, class D>
+void from_received(const W& w, D& d) {
+  from_wire(w, d);
+  try {
+    check_bounds(d);
+  } catch (const UnrepresentableSample& e) {
+    throw MalformedSample(std::string("over an IDL bound: ") + e.what());
+  }
+}
+
 }  // namespace mvip::bus::wire

@@ -13,7 +13,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 option(MVIP_BUILD_TESTS "Build unit, interop and integration tests" ON)
 option(MVIP_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 # The libFuzzer build (tests/fuzz, docs/security.md "Fuzzing"): made by the
-# fuzz_build test with clang into <build>/fuzz, tests and benchmarks off;
+# fuzz_build test with clang into <build>/fuzz, benchmarks off;
 # everything is compiled with the sanitizers and coverage instrumentation,
 # and only the fuzzers and what they link are built (target mvip_fuzzers).
 option(MVIP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)

@@ -6,6 +6,9 @@
 # <name>_fuzz.cpp: replay regressions/<name>/* (inputs that once failed),
 # fuzz for MVIP_FUZZ_SECONDS from the seed corpus corpus/<name>, crash
 # artifacts in <build>/fuzz/work/<name>/artifacts.
+if(MVIP_FUZZ)
+  return()  # the clang build itself: it builds the fuzzers (targets/), it does not test them
+endif()
 set(MVIP_FUZZ_SECONDS 30 CACHE STRING "how long each fuzz test fuzzes (libFuzzer -max_total_time)")
 find_program(MVIP_FUZZ_CLANG NAMES clang-14 clang)
 find_program(MVIP_FUZZ_CLANGXX NAMES clang++-14 clang++)

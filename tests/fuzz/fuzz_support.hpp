@@ -13,6 +13,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -39,17 +40,23 @@ inline void require(bool holds, const std::string& what) {
 }
 
 // Runs `f`; an exception of one of the Expected types is the clear error
-// the code documents for bad input. Any other exception (std::out_of_range
-// from a parser, YAML::Exception, bad_alloc, ...) is a finding.
+// the code documents for bad input, and error_of returns its message. Any
+// other exception (std::out_of_range from a parser, YAML::Exception,
+// bad_alloc, ...) is a finding.
 template <class... Expected, class F>
-bool rejects_cleanly(F&& f) {
+std::optional<std::string> error_of(F&& f) {
   try {
     f();
-    return false;
+    return std::nullopt;
   } catch (const std::exception& e) {
-    if ((... || (dynamic_cast<const Expected*>(&e) != nullptr))) return true;
+    if ((... || (dynamic_cast<const Expected*>(&e) != nullptr))) return std::string(e.what());
     fail(std::string("undocumented exception ") + typeid(e).name() + ": " + e.what());
   }
+}
+
+template <class... Expected, class F>
+bool rejects_cleanly(F&& f) {
+  return error_of<Expected...>(std::forward<F>(f)).has_value();
 }
 
 // Runs `f`, for code that must not throw at all (any exception is a finding).

@@ -20,13 +20,14 @@ namespace msg = mvip::msg;
 
 template <class T>
 void require_on_wire(const T& sample) {
-  if (mvip::fuzz::rejects_cleanly<mvip::bus::wire::UnrepresentableSample>([&] { mvip::bus::cdr::serialize(sample); })) {
-    mvip::fuzz::fail(std::string("the mode manager made a ") + mvip::bus::cdr::kTypeName<T> + " the bus cannot send");
-  }
+  const auto error =
+      mvip::fuzz::error_of<mvip::bus::wire::UnrepresentableSample>([&] { mvip::bus::cdr::serialize(sample); });
+  if (error) mvip::fuzz::fail(std::string("the mode manager made a ") + mvip::bus::cdr::kTypeName<T> + " the bus cannot send: " + *error);
 }
 
-// What the bus can deliver: a string within its bound, without NUL.
-std::string wire_string(FuzzedDataProvider& in, std::size_t bound) {
+// What the bus and FDIR can produce: text within a bound, without NUL
+// (no CDR string carries one, so neither the bus nor an Event text can).
+std::string text(FuzzedDataProvider& in, std::size_t bound) {
   std::string s = in.ConsumeRandomLengthString(bound);
   std::erase(s, '\0');
   return s;
@@ -46,7 +47,7 @@ msg::ModeCommand command(FuzzedDataProvider& in) {
   cmd.command_id = in.ConsumeIntegralInRange<std::uint64_t>(0, 300);  // small ids repeat, as duplicates do
   cmd.requested_mode = static_cast<msg::Mode>(in.ConsumeIntegralInRange<std::uint32_t>(0, 7));
   cmd.kind = static_cast<msg::CommandKind>(in.ConsumeIntegralInRange<std::uint32_t>(0, 2));
-  cmd.issuer = wire_string(in, msg::kIssuerMax);
+  cmd.issuer = text(in, msg::kIssuerMax);
   cmd.issued_ns = in.ConsumeIntegral<std::uint64_t>();
   cmd.timeout_s = any_timeout(in);
   return cmd;
@@ -65,12 +66,12 @@ mvip::health::PlatformObservation observation(FuzzedDataProvider& in, std::uint6
   obs.coils_off = in.ConsumeBool();
   obs.compensation_active = in.ConsumeBool();
   obs.calibration = static_cast<mvip::health::CalibrationProgress>(in.ConsumeIntegralInRange(0, 3));
-  obs.calibration_detail = in.ConsumeRandomLengthString(300);
+  obs.calibration_detail = text(in, 300);
   obs.loop_running = in.ConsumeBool();
-  obs.loop_idle_reason = in.ConsumeRandomLengthString(300);
+  obs.loop_idle_reason = text(in, 300);
   obs.controllable = in.ConsumeBool();
   obs.fault_active = in.ConsumeBool();
-  obs.fault_reason = in.ConsumeRandomLengthString(300);
+  obs.fault_reason = text(in, 300);
   return obs;
 }
 
@@ -104,7 +105,7 @@ MVIP_FUZZ_TARGET(bytes) {
         for (const auto& ack : manager.update(observation(in, now_ns), now_ns)) require_on_wire(ack);
         break;
       case 2:
-        for (const auto& ack : manager.order_emergency_lock(in.ConsumeRandomLengthString(300), now_ns)) {
+        for (const auto& ack : manager.order_emergency_lock(text(in, 300), now_ns)) {
           require_on_wire(ack);
         }
         break;

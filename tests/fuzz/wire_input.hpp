@@ -37,12 +37,11 @@ void with_wire_input(Bytes bytes, F&& visit) {
 // on it later, far from the cause).
 template <class T>
 void require_valid_sample(const T& sample, const char* who) {
-  if (rejects_cleanly<bus::wire::UnrepresentableSample>([&] {
-        bus::wire::check_bounds(sample);
-        bus::cdr::serialize(sample);
-      })) {
-    fail(std::string(who) + " delivered a sample outside its IDL type " + bus::cdr::kTypeName<T>);
-  }
+  const auto error = error_of<bus::wire::UnrepresentableSample>([&] {
+    bus::wire::check_bounds(sample);
+    bus::cdr::serialize(sample);
+  });
+  if (error) fail(std::string(who) + " delivered a " + bus::cdr::kTypeName<T> + " outside its IDL type: " + *error);
 }
 
 }  // namespace mvip::fuzz

@@ -10,7 +10,8 @@ set -euo pipefail
 build() {
   local source=$1 build=$2 cc=$3 cxx=$4 launcher=${5:-}
   local start=$SECONDS
-  cmake -S "$source" -B "$build" -G Ninja -DMVIP_FUZZ=ON -DMVIP_BUILD_BENCHMARKS=OFF \
+  # Configured once; after that the build regenerates itself when a CMakeLists.txt changes.
+  [ -f "$build/CMakeCache.txt" ] || cmake -S "$source" -B "$build" -G Ninja -DMVIP_FUZZ=ON -DMVIP_BUILD_BENCHMARKS=OFF \
     -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \
     ${launcher:+-DCMAKE_C_COMPILER_LAUNCHER="$launcher" -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher"} >/dev/null
   cmake --build "$build" --target mvip_fuzzers -j 2

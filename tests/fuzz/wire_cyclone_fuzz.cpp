@@ -25,17 +25,43 @@ struct Encapsulation {
   std::uint32_t xcdr_version;
 };
 
-// Cyclone's plain encodings (our types are @final): XCDR1 and XCDR2, either byte order.
+// Cyclone's plain encodings (our types are @final): XCDR1 either byte
+// order, XCDR2 little endian. Not XCDR2 big endian (0x0006): Cyclone 0.10.2
+// itself writes past such a payload when it ends inside a field (it swaps
+// the field in place before checking that it fits, by up to the length of
+// a sequence) and then refuses it; a defect of the library, not of our code
+// (docs/security.md "Fuzzing", regressions/wire_cyclone), so it is left out
+// to let the fuzzer look for ours.
 std::optional<Encapsulation> plain_encoding(mvip::fuzz::Bytes cdr) {
   if (cdr.size() < 4 || cdr[0] != 0) return std::nullopt;
   switch (cdr[1]) {
     case 0x00: return Encapsulation{true, kXcdr1};
     case 0x01: return Encapsulation{false, kXcdr1};
-    case 0x06: return Encapsulation{true, kXcdr2};
     case 0x07: return Encapsulation{false, kXcdr2};
     default: return std::nullopt;
   }
 }
+
+// libddsc is not instrumented, so ASan sees none of its stores: every
+// buffer Cyclone writes into ends in a guard zone that must stay intact.
+constexpr std::size_t kGuard = 64;
+constexpr unsigned char kGuardByte = 0xA5;
+
+struct Guarded {
+  std::vector<std::uint64_t> words;  // 8-aligned, as Cyclone's buffers are
+  std::size_t size;
+  explicit Guarded(std::size_t n) : words((n + kGuard) / 8 + 1), size(n) {
+    std::memset(words.data(), 0, n);
+    std::memset(bytes() + n, kGuardByte, words.size() * 8 - n);
+  }
+  char* bytes() { return reinterpret_cast<char*>(words.data()); }
+  void require_intact(const char* what) {
+    for (std::size_t i = size; i < words.size() * 8; ++i) {
+      mvip::fuzz::require(static_cast<unsigned char>(bytes()[i]) == kGuardByte,
+                          std::string(what) + " wrote past its buffer, at byte " + std::to_string(i) + " of " + std::to_string(size));
+    }
+  }
+};
 
 template <class Domain>
 void receive(mvip::fuzz::Bytes cdr) {
@@ -44,27 +70,28 @@ void receive(mvip::fuzz::Bytes cdr) {
   const std::size_t padding = cdr[3] & 0x3u;  // options: padding the writer appended
   if (cdr.size() - 4 < padding) return;
   const auto size = static_cast<std::uint32_t>(cdr.size() - 4 - padding);
-  std::vector<std::uint64_t> aligned(size / 8 + 1);  // Cyclone's buffers are 8-aligned
-  char* data = reinterpret_cast<char*>(aligned.data());
-  std::memcpy(data, cdr.data() + 4, size);
+  Guarded data(size);
+  std::memcpy(data.bytes(), cdr.data() + 4, size);
 
   const dds_topic_descriptor_t* desc = mvip::bus::cyclone::WireOf<Domain>::descriptor();
   std::uint32_t end = 0;
-  if (dds_stream_normalize_data(data, &end, size, encoding->byte_swap, encoding->xcdr_version, desc->m_ops) == nullptr) {
-    return;  // refused: Cyclone drops the sample
-  }
-  void* wire = std::calloc(1, desc->m_size);
+  const bool normalized =
+      dds_stream_normalize_data(data.bytes(), &end, size, encoding->byte_swap, encoding->xcdr_version, desc->m_ops) != nullptr;
+  data.require_intact("dds_stream_normalize_data");
+  if (!normalized) return;  // refused: Cyclone drops the sample
+  Guarded wire(desc->m_size);
   dds_istream_t in;
-  dds_istream_init(&in, end, data, encoding->xcdr_version);
-  dds_stream_read(&in, static_cast<char*>(wire), desc->m_ops);
+  dds_istream_init(&in, end, data.bytes(), encoding->xcdr_version);
+  dds_stream_read(&in, wire.bytes(), desc->m_ops);
   dds_istream_fini(&in);
+  wire.require_intact("dds_stream_read");
 
   Domain sample;
   const bool malformed = mvip::fuzz::rejects_cleanly<mvip::bus::wire::MalformedSample>([&] {
-    mvip::bus::cyclone::from_wire(*static_cast<const typename mvip::bus::cyclone::WireOf<Domain>::type*>(wire), sample);
+    mvip::bus::cyclone::from_wire(*reinterpret_cast<const typename mvip::bus::cyclone::WireOf<Domain>::type*>(wire.bytes()),
+                                  sample);
   });
-  dds_stream_free_sample(wire, desc->m_ops);
-  std::free(wire);
+  dds_stream_free_sample(wire.bytes(), desc->m_ops);
   if (!malformed) mvip::fuzz::require_valid_sample(sample, "the Cyclone DDS reader");
 }
 

@@ -17,8 +17,9 @@ void read_record(mvip::fuzz::Bytes cdr) {
   (void)mvip::archive::to_json(sample).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   T again;
   mvip::fuzz::must_not_throw([&] { cdr_codec::deserialize_into(cdr_codec::serialize(sample), again); });
-  mvip::fuzz::require(mvip::archive::flatten(again) == fields,
-                      std::string("a ") + cdr_codec::kTypeName<T> + " changed on its way through the codec");
+  if (mvip::archive::flatten(again) != fields) {
+    mvip::fuzz::fail(std::string("a ") + cdr_codec::kTypeName<T> + " changed on its way through the codec");
+  }
 }
 
 }  // namespace

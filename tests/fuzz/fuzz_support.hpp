@@ -35,7 +35,7 @@ inline std::string_view as_text(Bytes bytes) {
   std::abort();
 }
 
-inline void require(bool holds, const std::string& what) {
+inline void require(bool holds, const char* what) {
   if (!holds) fail(what);
 }
 

@@ -84,7 +84,7 @@ void check_answer(const msg::ModeCommand& cmd, const std::vector<msg::CommandAck
       require(!ack.reason.empty(), "a refusal without a reason");
     }
   }
-  require(answered, "command " + std::to_string(cmd.command_id) + " got no ack");
+  if (!answered) mvip::fuzz::fail("command " + std::to_string(cmd.command_id) + " got no ack");
 }
 
 }  // namespace

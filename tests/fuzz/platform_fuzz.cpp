@@ -13,8 +13,8 @@ MVIP_FUZZ_TARGET(bytes) {
   }
   const std::string yaml = mvip::core::to_yaml(config);
   mvip::core::PlatformConfig again;
-  mvip::fuzz::require(!mvip::fuzz::rejects_cleanly<ConfigError>(
-                          [&] { again = mvip::core::parse_platform_config(yaml, "to_yaml"); }),
-                      "to_yaml wrote a config parse_platform_config refuses:\n" + yaml);
-  mvip::fuzz::require(mvip::core::to_yaml(again) == yaml, "config changed on the way through to_yaml:\n" + yaml);
+  if (mvip::fuzz::rejects_cleanly<ConfigError>([&] { again = mvip::core::parse_platform_config(yaml, "to_yaml"); })) {
+    mvip::fuzz::fail("to_yaml wrote a config parse_platform_config refuses:\n" + yaml);
+  }
+  if (mvip::core::to_yaml(again) != yaml) mvip::fuzz::fail("config changed on the way through to_yaml:\n" + yaml);
 }

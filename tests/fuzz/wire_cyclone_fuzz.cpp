@@ -57,8 +57,10 @@ struct Guarded {
   char* bytes() { return reinterpret_cast<char*>(words.data()); }
   void require_intact(const char* what) {
     for (std::size_t i = size; i < words.size() * 8; ++i) {
-      mvip::fuzz::require(static_cast<unsigned char>(bytes()[i]) == kGuardByte,
-                          std::string(what) + " wrote past its buffer, at byte " + std::to_string(i) + " of " + std::to_string(size));
+      if (static_cast<unsigned char>(bytes()[i]) != kGuardByte) {
+        mvip::fuzz::fail(std::string(what) + " wrote past its buffer, at byte " + std::to_string(i) + " of " +
+                         std::to_string(size));
+      }
     }
   }
 };

@@ -76,7 +76,8 @@ class CycloneWriter final : public Writer<Domain> {
 template <class Domain, class Wire>
 class CycloneReader final : public Reader<Domain> {
  public:
-  CycloneReader(dds_entity_t participant, dds_entity_t subscriber, const TopicSpec& spec) {
+  CycloneReader(dds_entity_t participant, dds_entity_t subscriber, const TopicSpec& spec)
+      : name_("topic " + std::string(spec.name)), callback_(name_) {
     const Qos qos(make_qos(qos_for(spec.profile)));
     topic_ = create_topic(participant, WireOf<Domain>::descriptor(), spec, qos.get());
     reader_ = dds_create_reader(subscriber, topic_, qos.get(), nullptr);
@@ -165,8 +166,9 @@ class CycloneReader final : public Reader<Domain> {
     Sample<Domain> s;
     try {
       from_wire(w, s.data);  // invalid samples carry the key fields, the rest zero
-    } catch (const wire::MalformedSample&) {
+    } catch (const wire::MalformedSample& e) {
       ++malformed_;
+      detail::note_rejected_sample(name_, e.what());
       return;
     }
     s.info.valid_data = info.valid_data;
@@ -184,6 +186,7 @@ class CycloneReader final : public Reader<Domain> {
   dds_entity_t reader_ = 0;
   dds_entity_t waitset_ = 0;
   dds_entity_t condition_ = 0;
+  std::string name_;
   std::atomic<std::uint64_t> malformed_{0};
   detail::ListenerCallback callback_;
 };

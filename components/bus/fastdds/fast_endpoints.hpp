@@ -79,7 +79,8 @@ class FastWriter final : public Writer<Domain> {
 template <class Domain, class Wire, class PubSub>
 class FastReader final : public Reader<Domain>, private dds::DataReaderListener {
  public:
-  FastReader(std::shared_ptr<FastCore> core, const TopicSpec& spec) : core_(std::move(core)), name_(endpoint_name(spec)) {
+  FastReader(std::shared_ptr<FastCore> core, const TopicSpec& spec)
+      : core_(std::move(core)), name_(endpoint_name(spec)), callback_(name_) {
     dds::Topic* topic = core_->topic(spec, dds::TypeSupport(new PubSub()));
     dds::DataReaderQos qos;  // not the subscriber's default (see FastWriter)
     apply_qos(qos_for(spec.profile), core_->data_sharing, qos);
@@ -157,8 +158,9 @@ class FastReader final : public Reader<Domain>, private dds::DataReaderListener 
     }
     try {
       wire::from_wire(wire_, data);
-    } catch (const wire::MalformedSample&) {
+    } catch (const wire::MalformedSample& e) {
       rejected_.fetch_add(1);
+      detail::note_rejected_sample(name_, e.what());
       return false;
     }
     if (Wire::isKeyDefined()) keys_[info.instance_handle] = data;

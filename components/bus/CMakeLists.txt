@@ -4,7 +4,7 @@
 # backend at run time.
 add_library(mvip_bus_api STATIC
   src/qos.cpp src/participant_config.cpp src/messages.cpp src/wire_bounds.cpp src/cdr.cpp
-  src/access.cpp src/security.cpp src/fault_counters.cpp)
+  src/access.cpp src/security.cpp src/fault_counters.cpp src/shm_files.cpp)
 target_include_directories(mvip_bus_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mvip_bus_api PUBLIC mvip_core PRIVATE OpenSSL::Crypto)
 # Cyclone loads its security plugins by absolute path (shared/dds-facts.md).

@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include "mvip/bus/participant.hpp"
 
@@ -52,6 +53,7 @@ struct FastCore {
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;
   std::mutex mutex;  // guards topic creation and entity deletion
+  std::string shm_prefix;  // the GUID prefix its /dev/shm files are named after
 };
 
 class FastParticipant final : public Participant {

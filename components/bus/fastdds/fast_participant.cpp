@@ -4,12 +4,15 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <string>
 
 #include "fast_core.hpp"
 #include "mvip/bus/detail/backends.hpp"
 #include "mvip/bus/security.hpp"
+#include "mvip/bus/shm_files.hpp"
 
 namespace mvip::bus::fast {
 
@@ -91,11 +94,20 @@ FastCore::FastCore(const ParticipantConfig& c, const dds::DomainParticipantQos& 
     factory->delete_participant(participant);
     throw BusError("Fast DDS refused the publisher/subscriber of participant '" + config.name + "'");
   }
+  std::array<std::uint8_t, 12> prefix{};
+  const auto& guid_prefix = participant->guid().guidPrefix;
+  std::copy(std::begin(guid_prefix.value), std::end(guid_prefix.value), prefix.begin());
+  shm_prefix = shm::guid_prefix_text(prefix);
+  shm::register_own(shm_prefix);
 }
 
+// Fast DDS removes the data-sharing segments of the endpoints it deletes
+// (measured); release_own sweeps whatever is left of the prefix and stops
+// watching it for the other exit paths (shm_files.hpp).
 FastCore::~FastCore() {
   participant->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  shm::release_own(shm_prefix);
 }
 
 dds::Topic* FastCore::topic(const TopicSpec& spec, dds::TypeSupport type) {

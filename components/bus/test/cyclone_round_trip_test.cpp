@@ -42,7 +42,7 @@ msg::HealthStatus health_status() {
   std::vector<std::uint32_t> codes(msg::kFaultCodesMax);
   std::iota(codes.begin(), codes.end(), 1001u);
   return {filled(msg::kComponentNameMax, 'a'), 51, msg::ComponentState::kDegraded, msg::Mode::kCalibrate, 52, 0xa5a5,
-          0x5a, loop_stats(53), 153.25, codes, filled(msg::kDetailMax, 'K')};
+          0x5a, loop_stats(53), 153.25, 54, 55, 56, codes, filled(msg::kDetailMax, 'K')};
 }
 msg::ModeCommand mode_command() { return {61, msg::Mode::kLevitate, filled(msg::kIssuerMax, 'g'), 62, 2.75, msg::CommandKind::kAckFault}; }
 msg::CommandAck command_ack() {

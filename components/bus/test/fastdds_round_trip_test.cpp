@@ -37,7 +37,7 @@ msg::CoilCurrents sample_of(TypeTag<msg::CoilCurrents>) {
 }
 msg::HealthStatus sample_of(TypeTag<msg::HealthStatus>) {
   return {"control", 15, msg::ComponentState::kDegraded, msg::Mode::kCalibrate, 16, 0xdeadbeef, 0xef,
-          loop_stats(4.0), 37.5, {3, 1, 4, 1, 5}, std::string(msg::kDetailMax, 'd')};  // detail exactly at its bound
+          loop_stats(4.0), 37.5, 17, 18, 19, {3, 1, 4, 1, 5}, std::string(msg::kDetailMax, 'd')};  // detail exactly at its bound
 }
 msg::ModeCommand sample_of(TypeTag<msg::ModeCommand>) {
   return {42, msg::Mode::kLevitate, "ground", 43, 2.5, msg::CommandKind::kAckFault};

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "mvip/bus/fault_counters.hpp"
 #include "mvip/bus/topics.hpp"
 
 namespace mvip::runtime {
@@ -83,6 +84,10 @@ void HealthReporter::set_loop(const msg::LoopStatistics& loop) { status_.loop = 
 bool HealthReporter::tick(std::uint64_t now_ns) {
   if (!changed_ && now_ns - last_sent_ns_ < period_ns_) return false;
   status_.process_cpu_percent = process_cpu_.sample(now_ns, process_cpu_ns());
+  const bus::FaultCounts faults = bus::process_fault_counts();
+  status_.callback_exceptions = faults.callback_exceptions;
+  status_.samples_rejected = faults.samples_rejected;
+  bus::flush_fault_log();
   status_.stamp_ns = now_ns;
   ++status_.heartbeat;
   writer_->write(status_);

@@ -153,13 +153,17 @@ struct HealthStatus {  // health_status.idl; keyed by component_name
   std::uint8_t coil_health_mask = 0;
   LoopStatistics loop;
   double process_cpu_percent = 0.0;
+  std::uint64_t loop_exceptions = 0;
+  std::uint64_t callback_exceptions = 0;
+  std::uint64_t samples_rejected = 0;
   std::vector<std::uint32_t> fault_codes;
   std::string detail;
   bool operator==(const HealthStatus&) const = default;
 };
 #define MVIP_HEALTH_STATUS_FIELDS(F)                                                      \
   F(component_name) F(stamp_ns) F(state) F(mode) F(heartbeat) F(fault_bits) F(coil_health_mask) \
-  F(loop) F(process_cpu_percent) F(fault_codes) F(detail)
+  F(loop) F(process_cpu_percent) F(loop_exceptions) F(callback_exceptions) F(samples_rejected) F(fault_codes) \
+  F(detail)
 
 struct ModeCommand {  // mode.idl
   std::uint64_t command_id = 0;

@@ -38,7 +38,11 @@ class CpuShareMeter {
 std::uint64_t process_cpu_ns();
 
 // A process restarted by the launcher says so in every report: its detail
-// ends in " [restart N]" (docs/deployment.md, "Supervision").
+// ends in " [restart N]" (docs/deployment.md, "Supervision"). Every report
+// carries the process's bus failure counts (callback_exceptions,
+// samples_rejected: bus/fault_counters.hpp) and the loop's exception count
+// its owner sets; they ride with the periodic report, so a storm of
+// failures does not turn into a storm of reports.
 class HealthReporter {
  public:
   HealthReporter(bus::Participant& participant, std::string component_name,
@@ -49,6 +53,7 @@ class HealthReporter {
   void set_faults(std::uint32_t fault_bits, std::vector<std::uint32_t> codes = {});
   void set_coil_health(std::uint8_t mask);
   void set_loop(const msg::LoopStatistics& loop);
+  void set_loop_exceptions(std::uint64_t count) { status_.loop_exceptions = count; }
 
   // Publishes if the period elapsed or something changed; returns true if it
   // did. `now_ns` is the monotonic clock: process_cpu_percent is measured

@@ -1,7 +1,9 @@
 // What every loop component reports, split by thread: the loop thread
 // records cycle timings and counts its errors (it never logs: spdlog may
 // block and allocate); the housekeeping thread takes the statistics
-// snapshot, logs the errors counted since its last look, and publishes the
+// snapshot, logs the errors counted since its last line (at most one line a
+// second, with the count and the latest message: never silent, never a
+// flood), puts the count in HealthStatus.loop_exceptions and publishes the
 // HealthStatus (reliable, so it may block: never on the loop thread).
 #pragma once
 
@@ -35,6 +37,8 @@ class LoopReport {
   void report_stopping(std::uint64_t now_ns);
 
  private:
+  void log_errors(std::uint64_t now_ns, bool last);
+
   struct ErrorNote {
     std::array<char, 160> text{};
   };
@@ -43,6 +47,7 @@ class LoopReport {
   std::atomic<std::uint64_t> errors_{0};
   LatestValue<ErrorNote> last_error_;
   std::uint64_t errors_logged_ = 0;
+  std::uint64_t last_error_line_ns_ = 0;  // 0: none yet
   msg::LoopStatistics loop_;
   HealthReporter health_;
 };

@@ -30,11 +30,17 @@ std::string format_loop(const msg::LoopStatistics& l) {
 
 std::string format_cpu(double percent) { return percent < 0.0 ? "-" : fmt::format("{:.1f} %", percent); }
 
+// Survived failures since the process started: loop exceptions / data
+// callback exceptions / samples rejected on arrival.
+std::string format_failures(const msg::HealthStatus& s) {
+  return fmt::format("{}/{}/{}", s.loop_exceptions, s.callback_exceptions, s.samples_rejected);
+}
+
 std::string format_component(const HeardHealth& h, std::uint64_t now_ns) {
   const auto& s = h.status;
-  return fmt::format("  {:<12} {:<9} {:>6.1f} s {:>7} {:>7}  {:<32}  {}{}\n", s.component_name, msg::to_string(s.state),
-                     age_s(h.heard_ns, now_ns), s.heartbeat, format_cpu(s.process_cpu_percent), s.detail,
-                     format_loop(s.loop), h.writer_alive ? "" : "  [writer gone]");
+  return fmt::format("  {:<12} {:<9} {:>6.1f} s {:>7} {:>7} {:>11}  {:<32}  {}{}\n", s.component_name,
+                     msg::to_string(s.state), age_s(h.heard_ns, now_ns), s.heartbeat, format_cpu(s.process_cpu_percent),
+                     format_failures(s), s.detail, format_loop(s.loop), h.writer_alive ? "" : "  [writer gone]");
 }
 
 nlohmann::json loop_json(const msg::LoopStatistics& l) {
@@ -100,8 +106,8 @@ std::string format_status(const ConsoleState& state, std::uint64_t now_ns) {
   } else {
     out += "mode         unknown (no ModeState heard: is mvip-health running?)\n";
   }
-  out += fmt::format("\ncomponents ({})\n  {:<12} {:<9} {:>8} {:>7} {:>7}  {:<32}  {}\n", state.components().size(),
-                     "name", "state", "heard", "beat", "cpu", "detail", "loop");
+  out += fmt::format("\ncomponents ({})\n  {:<12} {:<9} {:>8} {:>7} {:>7} {:>11}  {:<32}  {}\n",
+                     state.components().size(), "name", "state", "heard", "beat", "cpu", "loop/cb/rej", "detail", "loop");
   for (const auto& [name, heard] : state.components()) out += format_component(heard, now_ns);
   auto acks = state.acks();
   if (acks.size() > kStatusAcks) acks.erase(acks.begin(), acks.end() - static_cast<std::ptrdiff_t>(kStatusAcks));
@@ -124,7 +130,9 @@ nlohmann::json status_json(const ConsoleState& state, std::uint64_t now_ns) {
                                {"mode", msg::to_string(h.status.mode)}, {"heartbeat", h.status.heartbeat},
                                {"heard_s_ago", age_s(h.heard_ns, now_ns)}, {"detail", h.status.detail},
                                {"writer_alive", h.writer_alive}, {"process_cpu_percent", h.status.process_cpu_percent},
-                               {"loop", loop_json(h.status.loop)}});
+                               {"loop_exceptions", h.status.loop_exceptions},
+                               {"callback_exceptions", h.status.callback_exceptions},
+                               {"samples_rejected", h.status.samples_rejected}, {"loop", loop_json(h.status.loop)}});
   }
   j["acks"] = nlohmann::json::array();
   for (const auto& a : state.acks()) j["acks"].push_back(ack_json(a));

@@ -143,6 +143,22 @@ TEST(StatusView, ShowsEachProcessCpuAndTheLoopsLastSecond) {
   EXPECT_DOUBLE_EQ(j["components"][0]["process_cpu_percent"].get<double>(), -1.0);
 }
 
+TEST(StatusView, ShowsEachProcessSurvivedFailures) {
+  ConsoleState s;
+  auto control = health("control", msg::ComponentState::kNominal);
+  control.loop_exceptions = 3;
+  control.callback_exceptions = 7;
+  control.samples_rejected = 11;
+  s.on_health(control, kSecond);
+  const auto text = format_status(s, kSecond);
+  EXPECT_NE(text.find("loop/cb/rej"), std::string::npos) << text;
+  EXPECT_NE(text.find(" 3/7/11 "), std::string::npos) << text;
+  const auto j = status_json(s, kSecond);
+  EXPECT_EQ(j["components"][0]["loop_exceptions"], 3);
+  EXPECT_EQ(j["components"][0]["callback_exceptions"], 7);
+  EXPECT_EQ(j["components"][0]["samples_rejected"], 11);
+}
+
 TEST(StatusView, WithoutModeStateTheScreenSaysSo) {
   EXPECT_NE(format_status(ConsoleState{}, 0).find("no ModeState heard"), std::string::npos);
   EXPECT_TRUE(status_json(ConsoleState{}, 0)["mode"].is_null());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "mvip/bus/shm_files.hpp"
 #include "mvip/deployment/identities.hpp"
 #include "mvip/deployment/log_tail.hpp"
 #include "mvip/deployment/process_limits.hpp"
@@ -35,20 +36,59 @@ void wait_until_ready(const ProcessPlan& p, runtime::ChildProcess& child,
   say(p.name + ": " + p.ready_path + " did not appear within 15 s; starting the next processes anyway");
 }
 
+// The child's participants list their GUID prefixes in `manifest`
+// (bus/shm_files.hpp); once the child has ended, however it ended, the
+// launcher removes the /dev/shm files named after them: a child killed with
+// -9 leaves its data-sharing segments, and only the child's own go.
+runtime::ChildSpec child_spec(const ProcessPlan& p, const std::string& manifest) {
+  std::error_code ec;
+  std::filesystem::remove(manifest, ec);  // an earlier instance's, already cleaned
+  runtime::ChildSpec spec{p.argv, p.env, p.log_path};
+  spec.env.emplace_back(bus::shm::kManifestVariable, manifest);
+  return spec;
+}
+
 class ChildHandle : public SupervisedProcess {
  public:
-  explicit ChildHandle(const ProcessPlan& p)
-      : started_(std::filesystem::file_time_type::clock::now()), child_(runtime::ChildSpec{p.argv, p.env, p.log_path}) {
+  ChildHandle(const ProcessPlan& p, std::string manifest)
+      : name_(p.name),
+        manifest_(std::move(manifest)),
+        started_(std::filesystem::file_time_type::clock::now()),
+        child_(child_spec(p, manifest_)) {
     for (const auto& problem : apply_process_limits(child_.pid(), p)) say(problem);
     if (!p.ready_path.empty()) wait_until_ready(p, child_, started_ - std::chrono::seconds(1));
   }
+  ~ChildHandle() override {
+    if (child_.running()) child_.stop();
+    clean_shared_memory();
+  }
   int pid() const override { return child_.pid(); }
-  std::optional<int> exit_status() override { return child_.exit_status(); }
-  int stop(std::chrono::milliseconds grace) override { return child_.stop(grace); }
+  std::optional<int> exit_status() override {
+    const auto code = child_.exit_status();
+    if (code) clean_shared_memory();
+    return code;
+  }
+  int stop(std::chrono::milliseconds grace) override {
+    const int code = child_.stop(grace);
+    clean_shared_memory();
+    return code;
+  }
 
  private:
+  void clean_shared_memory() {
+    if (cleaned_ || child_.running()) return;
+    cleaned_ = true;
+    const std::size_t removed = bus::shm::remove_files_listed_in(manifest_);
+    if (removed > 0) {
+      say(name_ + ": removed " + std::to_string(removed) + " shared-memory file(s) it left in " + bus::shm::kShmDir);
+    }
+  }
+
+  std::string name_;
+  std::string manifest_;
   std::filesystem::file_time_type started_;
   runtime::ChildProcess child_;
+  bool cleaned_ = false;
 };
 
 std::string make_run_dir(const std::string& requested) {
@@ -78,8 +118,12 @@ int supervise(LaunchPlan plan, const LaunchOptions& o, const std::string& run_di
   LogTail logs([](const std::string& line) { std::cout << line << std::endl; });
   for (const auto& p : plan.processes) logs.follow(p.name, p.log_path);
   runtime::install_shutdown_handlers();
+  const std::string manifests = run_dir + "/shm";
+  std::filesystem::create_directories(manifests);
   Supervisor supervisor(
-      plan.processes, [](const ProcessPlan& p) { return std::make_unique<ChildHandle>(p); }, runtime::monotonic_ns, say);
+      plan.processes,
+      [&](const ProcessPlan& p) { return std::make_unique<ChildHandle>(p, manifests + "/" + p.name + ".prefixes"); },
+      runtime::monotonic_ns, say);
   const std::string status_path = run_dir + "/status.json";
   supervisor.start();
   while (!runtime::shutdown_requested() && supervisor.anything_left()) {

@@ -114,6 +114,8 @@ class LoopRunner {
         }
       } catch (const std::exception& e) {
         report_.count_error(e.what());
+      } catch (...) {  // would otherwise end the process (std::terminate on the loop thread)
+        report_.count_error("an exception not derived from std::exception");
       }
     }
   }

@@ -40,7 +40,12 @@ void check_archive_file(const std::string& path) {
   std::uint64_t page_size = big_endian(&header[16], 2);
   if (page_size == 1) page_size = 65536;
   const std::uint64_t pages = big_endian(&header[28], 4);
-  if (page_size < 512 || size % page_size != 0 || size < pages * page_size) {
+  // With a WAL beside it the archive is the file and the WAL: a checkpoint
+  // cut short (a full disk, a kill) leaves a header ahead of the file, and
+  // SQLite reads the missing pages from the WAL.
+  const auto wal_size = std::filesystem::file_size(path + "-wal", ec);
+  const bool has_wal = !ec && wal_size > 0;
+  if (page_size < 512 || size % page_size != 0 || (!has_wal && size < pages * page_size)) {
     throw ArchiveError("archive " + path + ": truncated: the SQLite header declares " + std::to_string(pages) +
                        " pages of " + std::to_string(page_size) + " bytes, the file holds " + std::to_string(size) +
                        " bytes");

@@ -1,5 +1,9 @@
 #include "mvip/archive/archive_writer.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 
@@ -23,10 +27,21 @@ CREATE INDEX samples_by_topic ON samples (topic_id, seq);
 CREATE INDEX samples_by_time ON samples (receive_ns);
 )sql";
 
+// SQLite alone would say "unable to open database file"; the folder's own
+// error (read-only file system, permission denied, missing) says why.
+void require_writable_folder(const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw ArchiveError("archive " + path + ": cannot create it: folder " + folder.string() + " is not writable (" +
+                       std::strerror(errno) + ")");
+  }
+}
+
 Database create_database(const std::string& path) {
   if (std::filesystem::exists(path)) {
     throw ArchiveError("archive " + path + ": already exists; refusing to overwrite it (choose another -o)");
   }
+  require_writable_folder(path);
   return Database(path, Database::Mode::kCreate);
 }
 
@@ -124,6 +139,18 @@ void ArchiveWriter::commit() {
   in_transaction_ = false;
   committed_ += pending_;
   pending_ = 0;
+}
+
+void ArchiveWriter::abandon() noexcept {
+  closed_ = true;
+  db_.keep_wal_on_close();  // a checkpoint on a full disk would be cut short
+  if (!in_transaction_) return;
+  in_transaction_ = false;
+  pending_ = 0;
+  try {
+    db_.exec("ROLLBACK");
+  } catch (...) {  // SQLite may have rolled back already (a full disk does): nothing left to undo
+  }
 }
 
 void ArchiveWriter::close(std::uint64_t dropped_samples) {

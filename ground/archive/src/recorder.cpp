@@ -97,7 +97,24 @@ int Recorder::matched_writers() const {
   return n;
 }
 
+// A failure ends the writing for good: the batch in hand is rolled back and
+// nothing more is written, so the archive holds exactly what was committed
+// (recording on once space came back would leave a silent gap). The queue
+// is closed so the taps count the rest as overflow instead of queueing
+// without a consumer.
 void Recorder::write_loop() {
+  try {
+    write_batches();
+  } catch (const std::exception& e) {
+    archive_.abandon();
+    failure_ = std::string(e.what()) + "; recording stopped, the archive holds the " +
+               std::to_string(archive_.committed_samples()) + " samples committed before";
+    queue_.close();
+    if (options_.on_failure) options_.on_failure(*failure_);
+  }
+}
+
+void Recorder::write_batches() {
   std::vector<Record> batch;
   while (queue_.pop_all(batch, std::chrono::milliseconds(100))) {
     for (const auto& r : batch) archive_.append(r);
@@ -115,7 +132,8 @@ RecorderStats Recorder::stop() {
   for (const auto& tap : taps_) stats.samples_lost += tap->status().samples_lost;
   taps_.clear();  // no callback runs after this: the queue is complete
   queue_.close();
-  writer_.join();
+  if (writer_.joinable()) writer_.join();
+  if (failure_) throw ArchiveError(*failure_);
   archive_.commit();
   stats.queue_overflow = queue_.overflowed();
   stats.recorded = archive_.committed_samples();

@@ -19,6 +19,8 @@ Database::Database(std::string path, Mode mode) : path_(std::move(path)) {
 
 Database::~Database() { sqlite3_close(db_); }
 
+void Database::keep_wal_on_close() noexcept { sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr); }
+
 void Database::fail(const std::string& what) const {
   throw ArchiveError("archive " + path_ + ": " + what + " (" + sqlite3_errmsg(db_) + ")");
 }

@@ -27,8 +27,12 @@ target_link_libraries(mvip-archive-synth PRIVATE mvip_archive mvip_interop_fixtu
 set(ARCHIVE_TOOLS $<TARGET_FILE:mvip-record> $<TARGET_FILE:mvip-replay> $<TARGET_FILE:mvip-archive>
   $<TARGET_FILE:mvip-archive-synth>)
 set(ARCHIVE_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/archive_process_test.sh)
-foreach(scenario replay_fast_to_cyclone replay_cyclone_to_fast record_kill9 bad_files)
+# record_disk_full and record_read_only mount in a mount namespace of their
+# own (root); elsewhere they report skipped (77).
+foreach(scenario replay_fast_to_cyclone replay_cyclone_to_fast record_kill9 record_disk_full record_read_only
+        bad_files)
   add_test(NAME archive_${scenario} COMMAND ${ARCHIVE_SCRIPT} ${scenario} ${ARCHIVE_TOOLS})
-  set_tests_properties(archive_${scenario} PROPERTIES LABELS interop TIMEOUT 90 RESOURCE_LOCK mvip_dds_domain_17)
+  set_tests_properties(archive_${scenario} PROPERTIES LABELS interop TIMEOUT 90 RESOURCE_LOCK mvip_dds_domain_17
+                       SKIP_RETURN_CODE 77)
 endforeach()
 mvip_default_test_security()

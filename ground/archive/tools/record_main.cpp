@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     archive::ArchiveWriter writer(output, {"mvip-record", bus::to_string(config.stack), config.domain_id});
     archive::RecorderOptions options;
     if (progress) options.on_commit = [](std::uint64_t n) { std::cerr << "committed " << n << std::endl; };
+    options.on_failure = [](const std::string&) { runtime::request_shutdown(); };  // stop() throws it: exit 2
     archive::Recorder recorder(*participant, topics, writer, options);
     std::cout << "mvip-record: recording " << topics.size() << " topics on domain " << config.domain_id << " via "
               << bus::to_string(config.stack) << " into " << output << std::endl;

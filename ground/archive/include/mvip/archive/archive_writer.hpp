@@ -38,6 +38,9 @@ class ArchiveWriter {
   // Commits, records the end state in meta (closed cleanly, drops) and folds
   // the WAL back into the file, so the closed archive is one self-contained file.
   void close(std::uint64_t dropped_samples);
+  // After a write failure: rolls back the open batch and writes nothing
+  // more, not even from the destructor; the committed samples stay.
+  void abandon() noexcept;
 
  private:
   void begin_if_needed();

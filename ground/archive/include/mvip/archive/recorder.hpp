@@ -1,12 +1,16 @@
 // Subscribes to topics and writes every sample into an archive: each
 // reader's data callback takes, encodes (XCDR1) and queues; one writer thread
-// appends the queue to the archive in batched transactions.
+// appends the queue to the archive in batched transactions. When the archive
+// cannot be written (disk full, file system gone read-only, I/O error) the
+// writer thread stops writing, says so (on_failure) and stop() throws the
+// ArchiveError: what was committed before stays as it was, readable.
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -27,6 +31,9 @@ struct RecorderOptions {
   std::size_t queue_capacity = 200'000;
   // Called on the writer thread after each commit with the committed total.
   std::function<void(std::uint64_t)> on_commit;
+  // Called once on the writer thread when writing the archive failed (the
+  // error names the file); the recording is over, stop() will throw it.
+  std::function<void(const std::string&)> on_failure;
 };
 
 class Recorder {
@@ -40,11 +47,13 @@ class Recorder {
 
   int matched_writers() const;
   // Deletes the readers, writes what is queued, commits and marks the
-  // archive closed cleanly with the drop count. Idempotent.
+  // archive closed cleanly with the drop count. Idempotent. After a write
+  // failure it throws that ArchiveError instead, touching the file no more.
   RecorderStats stop();
 
  private:
   void write_loop();
+  void write_batches();
 
   ArchiveWriter& archive_;
   RecorderOptions options_;
@@ -52,6 +61,7 @@ class Recorder {
   std::vector<std::unique_ptr<Tap>> taps_;
   std::thread writer_;
   std::atomic<std::uint64_t> committed_{0};
+  std::optional<std::string> failure_;  // written by the writer thread before it ends, read after join()
   std::optional<RecorderStats> stopped_;
 };
 

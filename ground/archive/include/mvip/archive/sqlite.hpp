@@ -32,6 +32,9 @@ class Database {
   void exec(const std::string& sql);
   Statement prepare(const std::string& sql);
   const std::string& path() const { return path_; }
+  // Closing will not checkpoint the WAL into the file (after a write
+  // failure: the file is left exactly as the last commit made it).
+  void keep_wal_on_close() noexcept;
   [[noreturn]] void fail(const std::string& what) const;  // adds SQLite's message
 
  private:

@@ -159,6 +159,8 @@ template <class T>
 T make(const char* type, Style style, int sample) {
   T v;
   fill(v, Ctx{style, sample, type}, sample);
+  // The ack's key: one instance per sample, as health's slots give recent commands.
+  if constexpr (std::is_same_v<T, msg::CommandAck>) v.ack_slot = static_cast<std::uint16_t>(sample % msg::kAckSlots);
   return v;
 }
 
@@ -170,6 +172,7 @@ void set_instance(msg::HealthStatus& v, int n) {
 void set_instance(msg::CommandAck& v, int n) {
   static const std::uint64_t ids[] = {1, 2, std::numeric_limits<std::uint64_t>::max(), 0};
   v.command_id = ids[n % 4];
+  v.ack_slot = msg::ack_slot_of(v.command_id);  // the key (slots 1, 2, 63, 0)
 }
 template <class T>
 void set_instance(T&, int) {}
@@ -244,7 +247,7 @@ const char* to_string(Case c) {
 }
 
 std::string key_of(const msg::HealthStatus& s) { return s.component_name; }
-std::string key_of(const msg::CommandAck& s) { return std::to_string(s.command_id); }
+std::string key_of(const msg::CommandAck& s) { return std::to_string(s.ack_slot); }
 bool is_keyed(const msg::HealthStatus*) { return true; }
 bool is_keyed(const msg::CommandAck*) { return true; }
 

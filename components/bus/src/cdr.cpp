@@ -71,7 +71,9 @@ class Encoder {
 
 class Decoder {
  public:
-  Decoder(std::span<const std::uint8_t> bytes, const char* type) : bytes_(bytes), type_(type) {
+  // check_enums false: the message's enums travel as numbers (msg::kEnumsAsNumbers).
+  Decoder(std::span<const std::uint8_t> bytes, const char* type, bool check_enums)
+      : bytes_(bytes), type_(type), check_enums_(check_enums) {
     if (bytes.size() < kHeader) fail("shorter than the 4-byte encapsulation header");
     if (bytes[0] != 0x00 || bytes[1] != 0x01) {
       fail("encapsulation " + std::to_string(bytes[0] << 8 | bytes[1]) + " is not CDR_LE (1)");
@@ -95,7 +97,7 @@ class Decoder {
       f = get<F>();
     } else if constexpr (std::is_enum_v<F>) {
       const auto v = get<std::uint32_t>();
-      if (v >= msg::enum_count<F>()) fail("enumerator value " + std::to_string(v) + " is outside the IDL enum");
+      if (check_enums_ && v >= msg::enum_count<F>()) fail("enumerator value " + std::to_string(v) + " is outside the IDL enum");
       f = static_cast<F>(v);
     } else if constexpr (kIsEigen<F>) {
       for (Eigen::Index r = 0; r < f.rows(); ++r)
@@ -164,6 +166,7 @@ class Decoder {
 
   std::span<const std::uint8_t> bytes_;
   const char* type_;
+  bool check_enums_;
   std::size_t pos_ = kHeader;
   std::array<const char*, 8> path_{};
   int depth_ = 0;
@@ -178,7 +181,7 @@ void encode(const T& sample, std::vector<std::uint8_t>& out) {
 
 template <class T>
 void decode(std::span<const std::uint8_t> bytes, T& sample) {
-  Decoder decoder(bytes, kTypeName<T>);
+  Decoder decoder(bytes, kTypeName<T>, !msg::kEnumsAsNumbers<T>);
   for_each_field(sample, decoder);
   decoder.finish();
   try {

@@ -100,12 +100,28 @@ TEST(CdrLayout, ModeStateIsAlignedAsCdrSays) {
   m.mode = msg::Mode::kIsolate;
   m.coil_health_mask = 0xfe;
   m.active_command_id = 7;
+  m.epoch = 0x11;
+  m.clock_ns = 0x12;
+  m.commands_received = 1;
+  m.commands_accepted = 2;
+  m.commands_rejected = 3;
+  m.commands_rate_limited = 4;
+  m.commands_stale = 5;
+  m.commands_duplicate = 6;
   const Bytes expected = {0, 1, 0, 0,                      // CDR_LE
                           8, 7, 6, 5, 4, 3, 2, 1,          // seq
                           9, 0, 0, 0, 0, 0, 0, 0,          // stamp_ns
                           2, 0, 0, 0,                      // mode: enum as uint32
                           0xfe, 0, 0, 0,                   // octet, then padding to 8
-                          7, 0, 0, 0, 0, 0, 0, 0};         // active_command_id
+                          7, 0, 0, 0, 0, 0, 0, 0,          // active_command_id
+                          0x11, 0, 0, 0, 0, 0, 0, 0,       // epoch
+                          0x12, 0, 0, 0, 0, 0, 0, 0,       // clock_ns
+                          1, 0, 0, 0, 0, 0, 0, 0,          // the command counters
+                          2, 0, 0, 0, 0, 0, 0, 0,
+                          3, 0, 0, 0, 0, 0, 0, 0,
+                          4, 0, 0, 0, 0, 0, 0, 0,
+                          5, 0, 0, 0, 0, 0, 0, 0,
+                          6, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(serialize(m), expected);
 }
 
@@ -144,6 +160,20 @@ TEST(CdrCorrupt, BadHeaderEnumAndTrailingBytesAreNamed) {
   EXPECT_NE(error_of(trailing).find("1 bytes after the end"), std::string::npos) << error_of(trailing);
   trailing[3] = 1;  // the options say one byte of padding follows: accepted
   EXPECT_EQ(error_of(trailing), "accepted");
+}
+
+// ModeCommand's enums travel as numbers (mode.idl): an out-of-range value
+// decodes as it was sent, for the mode manager to reject with a reason.
+TEST(CdrLayout, ModeCommandKeepsAnOutOfRangeModeAndKindAsSent) {
+  msg::ModeCommand c;
+  c.command_id = 5;
+  c.requested_mode = static_cast<msg::Mode>(9);
+  c.kind = static_cast<msg::CommandKind>(7);
+  c.issuer = "console";
+  const auto back = deserialize<msg::ModeCommand>(serialize(c));
+  EXPECT_EQ(static_cast<std::uint32_t>(back.requested_mode), 9u);
+  EXPECT_EQ(static_cast<std::uint32_t>(back.kind), 7u);
+  EXPECT_EQ(back, c);
 }
 
 TEST(CdrCorrupt, HugeSequenceCountIsRefusedBeforeAllocating) {

@@ -75,6 +75,7 @@ TEST(CycloneReader, LateJoinerGetsEveryStageOfEveryCommand) {
     for (auto stage : {msg::AckStage::kAccepted, msg::AckStage::kExecuting, msg::AckStage::kCompleted}) {
       msg::CommandAck ack;
       ack.command_id = id;
+      ack.ack_slot = msg::ack_slot_of(id);  // the key, as health sets it
       ack.stage = id == 2 && stage == msg::AckStage::kCompleted ? msg::AckStage::kFailed : stage;
       writer->write(ack);
     }

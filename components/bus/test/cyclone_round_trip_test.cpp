@@ -47,9 +47,9 @@ msg::HealthStatus health_status() {
 msg::ModeCommand mode_command() { return {61, msg::Mode::kLevitate, filled(msg::kIssuerMax, 'g'), 62, 2.75, msg::CommandKind::kAckFault}; }
 msg::CommandAck command_ack() {
   return {71, msg::AckStage::kExecuting, msg::Mode::kEmergencyLocked, msg::Mode::kLocking, 72, "ground-console",
-          filled(msg::kReasonMax, 'R'), msg::CommandKind::kAckFault};
+          filled(msg::kReasonMax, 'R'), msg::CommandKind::kAckFault, msg::ack_slot_of(71)};
 }
-msg::ModeState mode_state() { return {81, 82, msg::Mode::kLocking, 0xf3, 83}; }
+msg::ModeState mode_state() { return {81, 82, msg::Mode::kLocking, 0xf3, 83, 84, 85, 86, 87, 88, 89, 90, 91}; }
 msg::PlatformTelemetry platform_telemetry() {
   return {91, 92, msg::Mode::kIsolate, ramp<msg::Vec6>(3e-4), ramp<msg::Vec6>(-5e-3), ramp<msg::Vec3>(0.2),
           ramp<msg::Vec3>(-0.4), ramp<msg::Vec6>(7.0), ramp<msg::Vec8>(-1.1), 17.5, 0xee, loop_stats(93)};
@@ -106,6 +106,23 @@ TEST(CycloneRoundTrip, EmptySequencesAndStringsArriveEmpty) {
   h.fault_codes.clear();
   h.detail.clear();
   expect_round_trip(topics::kHealthStatus, h);
+}
+
+// ModeCommand's enums travel as numbers (mode.idl): Cyclone would drop a
+// sample with an enumerator outside its enum before the application sees
+// it; as a number it arrives as sent and health answers REJECTED.
+TEST(CycloneRoundTrip, ModeCommandWithOutOfRangeModeAndKindArrivesAsSent) {
+  msg::ModeCommand bad = mode_command();
+  bad.requested_mode = static_cast<msg::Mode>(9);
+  bad.kind = static_cast<msg::CommandKind>(7);
+  expect_round_trip(topics::kModeCommand, bad);
+}
+
+TEST(CycloneRoundTrip, CommandAckEchoingAnOutOfRangeModeArrivesAsSent) {
+  msg::CommandAck ack = command_ack();
+  ack.stage = msg::AckStage::kRejected;
+  ack.requested_mode = static_cast<msg::Mode>(9);
+  expect_round_trip(topics::kCommandAck, ack);
 }
 
 TEST(CycloneRoundTrip, TopicWithWrongTypeNameIsRefused) {

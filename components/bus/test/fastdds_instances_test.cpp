@@ -90,13 +90,14 @@ TEST(FastWriter, DisposeOfKeylessTypeThrows) {
 msg::CommandAck ack(std::uint64_t id, msg::AckStage stage) {
   msg::CommandAck a;
   a.command_id = id;
+  a.ack_slot = msg::ack_slot_of(id);  // the key, as health sets it
   a.stage = stage;
   a.issuer = "ground";
   return a;
 }
 
-// command_status keeps the last 8 samples per instance: a late joiner gets
-// every stage of every command (a command has at most four).
+// command_status keeps the last 8 samples per instance (an ack slot): a late
+// joiner gets every stage of every recent command (a command has at most four).
 TEST(FastReader, TransientLocalLateJoinerGetsEveryStageOfEachCommand) {
   auto health_side = create_participant(fast_config("acks_pub"));
   auto writer = health_side->create_writer(topics::kCommandAck);

@@ -44,9 +44,11 @@ msg::ModeCommand sample_of(TypeTag<msg::ModeCommand>) {
 }
 msg::CommandAck sample_of(TypeTag<msg::CommandAck>) {
   return {44, msg::AckStage::kFailed, msg::Mode::kIsolate, msg::Mode::kEmergencyLocked, 45, "console",
-          "timeout: gap did not settle", msg::CommandKind::kAckFault};
+          "timeout: gap did not settle", msg::CommandKind::kAckFault, msg::ack_slot_of(44)};
 }
-msg::ModeState sample_of(TypeTag<msg::ModeState>) { return {46, 47, msg::Mode::kLocking, 0x5a, 48}; }
+msg::ModeState sample_of(TypeTag<msg::ModeState>) {
+  return {46, 47, msg::Mode::kLocking, 0x5a, 48, 1'700'000'000'000'000'000ULL, 49, 50, 51, 52, 53, 54, 55};
+}
 msg::PlatformTelemetry sample_of(TypeTag<msg::PlatformTelemetry>) {
   return {49, 50, msg::Mode::kIsolate, ramp<msg::Vec6>(0.5, 0.5), ramp<msg::Vec6>(-0.5, 0.25),
           ramp<msg::Vec3>(3.0, 1.0), ramp<msg::Vec3>(-3.0, -1.0), ramp<msg::Vec6>(10.0, -2.5),
@@ -120,6 +122,24 @@ TYPED_TEST(FastRoundTrip, EveryFieldArrivesUnchanged) {
     EXPECT_GT(got.front().info.source_timestamp_ns, 0u);
     EXPECT_TRUE(got.front().data == sent);
   }
+}
+
+// ModeCommand's enums travel as numbers (mode.idl): a value outside the
+// enum arrives as sent, for health to answer REJECTED, instead of being
+// dropped on the way.
+TEST(FastReader, ModeCommandWithOutOfRangeModeAndKindArrivesAsSent) {
+  auto pub = create_participant(fast_config("bad_enum_pub"));
+  auto sub = create_participant(fast_config("bad_enum_sub"));
+  auto reader = sub->create_reader(topics::kModeCommand);
+  auto writer = pub->create_writer(topics::kModeCommand);
+  ASSERT_TRUE(writer->wait_for_readers(1, 5000ms));
+  msg::ModeCommand bad{77, static_cast<msg::Mode>(9), "console", 78, 0.0, static_cast<msg::CommandKind>(7)};
+  writer->write(bad);
+  const auto got = take_at_least(*reader, 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(static_cast<std::uint32_t>(got[0].data.requested_mode), 9u);
+  EXPECT_EQ(static_cast<std::uint32_t>(got[0].data.kind), 7u);
+  EXPECT_EQ(reader->status().samples_rejected, 0u);
 }
 
 }  // namespace

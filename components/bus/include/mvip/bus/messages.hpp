@@ -161,6 +161,8 @@ struct HealthStatus {  // health_status.idl; keyed by component_name
   F(component_name) F(stamp_ns) F(state) F(mode) F(heartbeat) F(fault_bits) F(coil_health_mask) \
   F(loop) F(process_cpu_percent) F(fault_codes) F(detail)
 
+// requested_mode and kind travel as numbers (mode.idl says why): read off
+// the wire they may hold any value, which the mode manager rejects.
 struct ModeCommand {  // mode.idl
   std::uint64_t command_id = 0;
   Mode requested_mode = Mode::kLocked;
@@ -172,19 +174,27 @@ struct ModeCommand {  // mode.idl
 };
 #define MVIP_MODE_COMMAND_FIELDS(F) F(command_id) F(requested_mode) F(issuer) F(issued_ns) F(timeout_s) F(kind)
 
-struct CommandAck {  // mode.idl; keyed by command_id
+// CommandAck instances: the key is the command id modulo kAckSlots, so a
+// writer or reader never holds more than kAckSlots instances (mode.idl).
+inline constexpr std::uint64_t kAckSlots = 64;
+constexpr std::uint16_t ack_slot_of(std::uint64_t command_id) {
+  return static_cast<std::uint16_t>(command_id % kAckSlots);
+}
+
+struct CommandAck {  // mode.idl; keyed by ack_slot
   std::uint64_t command_id = 0;
   AckStage stage = AckStage::kAccepted;
-  Mode requested_mode = Mode::kLocked;
+  Mode requested_mode = Mode::kLocked;  // as sent: any value (a number on the wire)
   Mode current_mode = Mode::kLocked;
   std::uint64_t stamp_ns = 0;
   std::string issuer;
   std::string reason;
-  CommandKind kind = CommandKind::kModeChange;
+  CommandKind kind = CommandKind::kModeChange;  // as sent: any value
+  std::uint16_t ack_slot = 0;                   // ack_slot_of(command_id)
   bool operator==(const CommandAck&) const = default;
 };
 #define MVIP_COMMAND_ACK_FIELDS(F) \
-  F(command_id) F(stage) F(requested_mode) F(current_mode) F(stamp_ns) F(issuer) F(reason) F(kind)
+  F(command_id) F(stage) F(requested_mode) F(current_mode) F(stamp_ns) F(issuer) F(reason) F(kind) F(ack_slot)
 
 struct ModeState {  // mode.idl
   std::uint64_t seq = 0;
@@ -192,9 +202,20 @@ struct ModeState {  // mode.idl
   Mode mode = Mode::kLocked;
   std::uint8_t coil_health_mask = 0;
   std::uint64_t active_command_id = 0;
+  std::uint64_t epoch = 0;
+  std::uint64_t clock_ns = 0;
+  std::uint64_t commands_received = 0;
+  std::uint64_t commands_accepted = 0;
+  std::uint64_t commands_rejected = 0;
+  std::uint64_t commands_rate_limited = 0;
+  std::uint64_t commands_stale = 0;
+  std::uint64_t commands_duplicate = 0;
   bool operator==(const ModeState&) const = default;
 };
-#define MVIP_MODE_STATE_FIELDS(F) F(seq) F(stamp_ns) F(mode) F(coil_health_mask) F(active_command_id)
+#define MVIP_MODE_STATE_FIELDS(F)                                                                         \
+  F(seq) F(stamp_ns) F(mode) F(coil_health_mask) F(active_command_id) F(epoch) F(clock_ns)                \
+  F(commands_received) F(commands_accepted) F(commands_rejected) F(commands_rate_limited) F(commands_stale) \
+  F(commands_duplicate)
 
 struct PlatformTelemetry {  // telemetry.idl
   std::uint64_t seq = 0;
@@ -256,6 +277,16 @@ struct CalibrationResult {  // calibration.idl
   X(Event, MVIP_EVENT_FIELDS)                                                       \
   X(CalibrationResult, MVIP_CALIBRATION_RESULT_FIELDS)
 #define MVIP_NESTED_TYPES(X) X(LoopStatistics, MVIP_LOOP_STATISTICS_FIELDS)
+
+// Messages whose enum fields travel as unsigned long (mode.idl): a value
+// read off the wire is kept as it is, out of range or not, for the receiver
+// to judge; every other message's enums are range-checked on arrival.
+template <class T>
+inline constexpr bool kEnumsAsNumbers = false;
+template <>
+inline constexpr bool kEnumsAsNumbers<ModeCommand> = true;
+template <>
+inline constexpr bool kEnumsAsNumbers<CommandAck> = true;
 
 // Human-readable names, for logs, CLI options and error messages.
 const char* to_string(Mode m);

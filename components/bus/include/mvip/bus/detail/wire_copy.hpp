@@ -70,6 +70,20 @@ void from_wire(const W& w, D& d) {
   d = static_cast<D>(value);
 }
 
+// ---- enums that travel as unsigned long (msg::kEnumsAsNumbers): by value
+// both ways and never range-checked here, so a bad value reaches the
+// receiver, which answers it (the mode manager's REJECTED).
+template <Enum D>
+void to_wire(const D& d, std::uint32_t& w) {
+  static_assert(std::is_same_v<std::underlying_type_t<D>, std::uint32_t>, "enum not carried as unsigned long");
+  w = static_cast<std::uint32_t>(d);
+}
+template <Enum D>
+void from_wire(const std::uint32_t& w, D& d) {
+  static_assert(std::is_same_v<std::underlying_type_t<D>, std::uint32_t>, "enum not carried as unsigned long");
+  d = static_cast<D>(w);
+}
+
 // ---- Eigen fixed-size vectors and matrices <-> flat fixed arrays, row-major.
 template <EigenDense D, FlatArray W>
 void to_wire(const D& d, W& w) {

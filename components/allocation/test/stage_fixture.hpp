@@ -15,8 +15,10 @@ inline core::PlatformConfig shipped_platform() {
 }
 
 inline msg::ModeState mode_state(msg::Mode mode, std::uint8_t mask = 0xFF) {
+  static std::uint64_t seq = 0;  // as the mode manager numbers its samples: consumers refuse repeats
   msg::ModeState s;
-  s.seq = 1;
+  s.epoch = 1;
+  s.seq = ++seq;
   s.mode = mode;
   s.coil_health_mask = mask;
   return s;

@@ -62,6 +62,8 @@ void CalibrationNode::process_pending_mode_states() {
   std::lock_guard lock(mutex_);
   mode_states_.clear();
   mode_reader_->take_data(mode_states_);
+  // Only the mode manager's, in sequence (runtime::InputFilter, docs/icd.md).
+  std::erase_if(mode_states_, [this](const msg::ModeState& s) { return !mode_filter_.admit(s); });
   for (const auto& s : mode_states_) run_.on_mode_state(s);  // every one: no CALIBRATE entry is missed
   if (mode_states_.empty()) return;
   const msg::Mode mode = mode_states_.back().mode;

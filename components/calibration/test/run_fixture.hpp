@@ -41,8 +41,10 @@ inline CalibrationConfig fast_config() {
 }
 
 inline msg::ModeState mode_state(msg::Mode mode, std::uint64_t stamp_ns = 1'000'000'000ull) {
+  static std::uint64_t seq = 0;  // as the mode manager numbers its samples: consumers refuse repeats
   msg::ModeState s;
-  s.seq = 1;
+  s.epoch = 1;
+  s.seq = ++seq;
   s.stamp_ns = stamp_ns;
   s.mode = mode;
   s.coil_health_mask = 0xFF;

@@ -17,8 +17,10 @@ inline core::PlatformConfig tuned_platform(bool gravity_on = false) {
 }
 
 inline msg::ModeState mode_state(msg::Mode mode) {
+  static std::uint64_t seq = 0;  // as the mode manager numbers its samples: consumers refuse repeats
   msg::ModeState s;
-  s.seq = 1;
+  s.epoch = 1;
+  s.seq = ++seq;
   s.mode = mode;
   s.coil_health_mask = 0xFF;
   return s;

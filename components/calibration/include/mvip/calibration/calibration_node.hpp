@@ -21,6 +21,7 @@
 #include "mvip/calibration/estimate_delay_line.hpp"
 #include "mvip/calibration/calibration_run.hpp"
 #include "mvip/runtime/health_reporter.hpp"
+#include "mvip/runtime/latest_input.hpp"
 #include "mvip/runtime/node.hpp"
 
 namespace mvip::calibration {
@@ -62,6 +63,7 @@ class CalibrationNode : public runtime::Node {
   bool first_estimate_seen_ = true;      // false from opening until the first estimate (logged)
   std::uint64_t event_seq_ = 0;
   std::vector<msg::ModeState> mode_states_;
+  runtime::InputFilter<msg::ModeState> mode_filter_;
   std::vector<msg::WrenchCommand> commands_;
   std::vector<msg::StateEstimate> estimates_;
   std::vector<msg::StateEstimate> due_;  // released by the delay line

@@ -4,7 +4,9 @@
 // into a LatestValue; the loop thread picks it up wait-free before each
 // cycle. The callback side serialises its producers with a mutex the loop
 // thread never takes (the constructor's first look and a middleware thread
-// may otherwise both publish).
+// may otherwise both publish). Every sample passes the type's InputFilter
+// first: ModeState is applied only in sequence from the mode manager the
+// component follows.
 #pragma once
 
 #include <memory>
@@ -13,8 +15,25 @@
 
 #include "mvip/bus/participant.hpp"
 #include "mvip/runtime/latest_value.hpp"
+#include "mvip/runtime/log_budget.hpp"
+#include "mvip/runtime/mode_state_sequence.hpp"
 
 namespace mvip::runtime {
+
+// What a LatestInput lets through of what arrives: everything by default.
+template <class T>
+struct InputFilter {
+  bool admit(const T&) { return true; }
+};
+
+// ModeState: ModeStateSequence's rules. A manager change is logged always,
+// refusals at most once a second (a stray writer could send them at any rate).
+template <>
+struct InputFilter<msg::ModeState> {
+  bool admit(const msg::ModeState& state);
+  ModeStateSequence sequence;
+  LogBudget refusal_log{1};
+};
 
 template <class T>
 class LatestInput {
@@ -41,11 +60,16 @@ class LatestInput {
     std::lock_guard lock(producer_);
     scratch_.clear();
     reader_->take_data(scratch_);
-    if (!scratch_.empty()) cell_.publish(scratch_.back());
+    const T* newest = nullptr;
+    for (const auto& s : scratch_) {
+      if (filter_.admit(s)) newest = &s;
+    }
+    if (newest != nullptr) cell_.publish(*newest);
   }
 
   std::mutex producer_;  // middleware threads only
   std::vector<T> scratch_;
+  InputFilter<T> filter_;  // under producer_
   LatestValue<T> cell_;
   std::unique_ptr<bus::Reader<T>> reader_;  // last: its callback uses the members above
 };

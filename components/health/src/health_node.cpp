@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -101,32 +103,17 @@ PlatformObservation build_observation(const ObservationInputs& in, const FdirAss
   return o;
 }
 
-CommandIntake::Outcome CommandIntake::handle(ModeManager& manager, const msg::ModeCommand& cmd,
-                                             std::uint64_t now_ns) {
-  const bool duplicate = cmd.command_id != 0 && seen_.contains(cmd.command_id);
-  seen_.remember(cmd.command_id);
-  Outcome out;
-  out.acks = manager.handle(cmd, now_ns);
-  if (!duplicate) return out;
-  msg::Event e;
-  e.stamp_ns = now_ns;
-  e.severity = msg::Severity::kWarning;
-  e.code = kDuplicateCommandEvent;
-  std::ostringstream text;
-  text << "duplicate command id " << cmd.command_id << " from '" << cmd.issuer << "' ("
-       << command_name(cmd.requested_mode) << ") rejected; the acks of the first command " << cmd.command_id
-       << " stand";
-  e.text = text.str().substr(0, msg::kEventTextMax);
-  out.event = e;
-  out.acks.clear();
-  return out;
-}
-
 // ---------------------------------------------------------------- the node
 
 namespace {
 
 std::uint64_t seconds_ns(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e9)); }
+
+// The epoch: wall-clock ns at start, never 0 (0 is no manager's).
+std::uint64_t new_epoch() {
+  const auto wall = std::chrono::system_clock::now().time_since_epoch();
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(wall).count()));
+}
 
 bool listed(const std::vector<std::string>& names, const std::string& name) {
   for (const auto& n : names) {
@@ -142,7 +129,7 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       options_(options),
       manager_(options.mode_manager, runtime::monotonic_ns()),
       monitor_(ctx.platform, options.fault_monitor, runtime::monotonic_ns() + seconds_ns(options.startup_grace_s)),
-      intake_(options.mode_manager.command_id_window),
+      intake_(options.intake),
       ack_writer_(ctx.participant.create_writer(bus::topics::kCommandAck)),
       mode_writer_(ctx.participant.create_writer(bus::topics::kModeState)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
@@ -154,6 +141,7 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       wrench_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommandMonitor)),
       currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrentsMonitor)),
       calibration_reader_(ctx.participant.create_reader(bus::topics::kCalibrationResult)) {
+  epoch_ = new_epoch();
   inputs_.loop_rate_hz = ctx.platform.control.loop_rate_hz;
   if (!(options.startup_grace_s >= 0.0) || !(options.mode_state_period_s > 0.0)) {
     throw std::invalid_argument("HealthOptions: startup_grace_s must be >= 0 and mode_state_period_s > 0");
@@ -206,11 +194,10 @@ void HealthNode::take_commands(std::uint64_t now_ns) {
   command_reader_->take_data(commands);
   for (const auto& cmd : commands) {
     auto outcome = intake_.handle(manager_, cmd, now_ns);
-    publish(outcome.acks);
-    if (outcome.event) {
-      spdlog::warn("{}: {}", name_, outcome.event->text);
-      publish(*outcome.event);
-    }
+    const bool rejected = outcome.acks.size() == 1 && outcome.acks[0].stage == msg::AckStage::kRejected;
+    publish(outcome.acks, !rejected);  // a rejection's line is the intake's, within its log budget
+    if (outcome.log) spdlog::warn("{}: {}", name_, *outcome.log);
+    if (outcome.event) publish(*outcome.event);
   }
 }
 
@@ -271,9 +258,9 @@ void HealthNode::log_loop_heard(const std::string& idle_reason, std::uint64_t no
   unlogged_flips_ = 0;
 }
 
-void HealthNode::publish(const std::vector<msg::CommandAck>& acks) {
+void HealthNode::publish(const std::vector<msg::CommandAck>& acks, bool log) {
   for (const auto& a : acks) {
-    spdlog::info("{}: command {} {} {}", name_, a.command_id, msg::to_string(a.stage), a.reason);
+    if (log) spdlog::info("{}: command {} {} {}", name_, a.command_id, msg::to_string(a.stage), a.reason);
     ack_writer_->write(a);
   }
 }
@@ -293,7 +280,12 @@ void HealthNode::publish_mode_state(std::uint64_t now_ns) {
                        state.coil_health_mask != last_published_->coil_health_mask ||
                        state.active_command_id != last_published_->active_command_id;
   if (!changed && now_ns - last_mode_state_ns_ < seconds_ns(options_.mode_state_period_s)) return;
-  mode_writer_->write(state);
+  msg::ModeState sample = state;
+  sample.seq = ++published_seq_;
+  sample.epoch = epoch_;
+  sample.clock_ns = now_ns;
+  intake_.fill(sample);  // the counters ride along: a flood changes them, never the publishing rate
+  mode_writer_->write(sample);
   last_published_ = state;
   last_mode_state_ns_ = now_ns;
 }

@@ -5,7 +5,8 @@
 // lock; 10 ms of arrival-time resolution is far below every FDIR bound.
 //
 // The pieces that decide something are DDS-free and tested alone:
-// parse_plant_report, build_observation, CalibrationRunTracker, CommandIntake.
+// parse_plant_report, build_observation, CalibrationRunTracker, CommandIntake
+// (command_intake.hpp).
 #pragma once
 
 #include <map>
@@ -14,16 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "mvip/health/command_intake.hpp"
 #include "mvip/health/fault_monitor.hpp"
 #include "mvip/health/mode_manager.hpp"
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/node.hpp"
 
 namespace mvip::health {
-
-// Event code of a command rejected as a duplicate id (published as an Event,
-// not as an ack, so the keyed ack of the first command keeps its stage).
-inline constexpr std::uint32_t kDuplicateCommandEvent = 700;  // docs/icd.md event codes
 
 // Health's HealthStatus.fault_bits: set while health does not hear all three
 // 2 kHz loop streams (it refuses LEVITATE then). A ground tool waits for it
@@ -90,22 +88,6 @@ struct ObservationInputs {
 //   controllable, fault_active, fault_reason: from the assessment.
 PlatformObservation build_observation(const ObservationInputs& in, const FdirAssessment& fdir);
 
-// ModeCommand intake with duplicate handling: a command whose id was seen
-// before (the same window as the ModeManager's, so the two agree) still goes
-// to the mode manager, but its REJECTED ack is replaced by a warning Event.
-class CommandIntake {
- public:
-  explicit CommandIntake(std::size_t window) : seen_(window) {}
-  struct Outcome {
-    std::vector<msg::CommandAck> acks;  // to publish on mvip/command_ack
-    std::optional<msg::Event> event;    // duplicate notice (seq left 0)
-  };
-  Outcome handle(ModeManager& manager, const msg::ModeCommand& cmd, std::uint64_t now_ns);
-
- private:
-  CommandIdWindow seen_;
-};
-
 struct HealthOptions {
   ModeManagerConfig mode_manager{};
   FaultMonitorConfig fault_monitor{};
@@ -113,6 +95,7 @@ struct HealthOptions {
   // start (plus its heartbeat timeout), so a slow boot does not emergency-lock.
   double startup_grace_s = 10.0;
   double mode_state_period_s = 1.0;  // ModeState republished at least this often
+  CommandIntakeConfig intake{};      // freshness, per-issuer ids and rate, rejection log
 };
 
 class HealthNode : public runtime::Node {
@@ -127,7 +110,7 @@ class HealthNode : public runtime::Node {
   void take_health(std::uint64_t now_ns);
   void take_loop_streams(std::uint64_t now_ns);  // the 100 Hz monitor topics
   void take_commands(std::uint64_t now_ns);
-  void publish(const std::vector<msg::CommandAck>& acks);
+  void publish(const std::vector<msg::CommandAck>& acks, bool log = true);
   void publish(msg::Event event);
   void publish_mode_state(std::uint64_t now_ns);
   void log_loop_heard(const std::string& idle_reason, std::uint64_t now_ns);
@@ -142,6 +125,12 @@ class HealthNode : public runtime::Node {
   std::map<std::string, msg::HealthStatus> reporters_;  // latest of each coil reporter
   int alive_health_writers_ = 0;
   std::uint64_t event_seq_ = 0;
+  // ModeState numbering (docs/icd.md, "ModeState sequence"): the epoch is
+  // the wall clock at start, so a restarted health's is larger; seq counts
+  // every sample written in it. last_published_ holds the manager's own
+  // state (its seq: the count of changes) to tell a change from a repeat.
+  std::uint64_t epoch_;
+  std::uint64_t published_seq_ = 0;
   std::optional<msg::ModeState> last_published_;
   std::uint64_t last_mode_state_ns_ = 0;
   std::optional<bool> last_heard_, logged_heard_;  // log_loop_heard: now, and as last logged

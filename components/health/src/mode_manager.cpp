@@ -34,7 +34,6 @@ const ModeManagerConfig& validated(const ModeManagerConfig& c) {
       throw std::invalid_argument(std::string("ModeManagerConfig: ") + name + " exceeds timeouts.max_timeout_s");
     }
   }
-  if (c.command_id_window == 0) throw std::invalid_argument("ModeManagerConfig: command_id_window must be > 0");
   return c;
 }
 
@@ -43,7 +42,7 @@ const char* yes_no(bool b) { return b ? "yes" : "no"; }
 }  // namespace
 
 ModeManager::ModeManager(ModeManagerConfig config, std::uint64_t start_ns)
-    : config_(validated(config)), stamp_ns_(start_ns), settle_(config.settled), ids_(config.command_id_window) {}
+    : config_(validated(config)), stamp_ns_(start_ns), settle_(config.settled) {}
 
 std::vector<msg::CommandAck> ModeManager::update(const PlatformObservation& obs, std::uint64_t now_ns) {
   last_obs_ = obs;

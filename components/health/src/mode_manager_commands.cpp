@@ -20,15 +20,16 @@ std::string truncated(std::string s, std::size_t bound) {
 }  // namespace
 
 std::vector<msg::CommandAck> ModeManager::handle(const msg::ModeCommand& cmd, std::uint64_t now_ns) {
-  if (auto why = refusal(cmd)) {
-    const std::string accepts = active_ ? std::string("LOCK") : allowed_commands(mode_);
-    std::ostringstream reason;
-    reason << *why << "; mode " << msg::to_string(mode_) << " accepts: " << accepts;
-    ids_.remember(cmd.command_id);  // a later resend with this id is a duplicate too
-    return {ack(cmd, AckStage::kRejected, now_ns, reason.str())};
-  }
-  ids_.remember(cmd.command_id);
+  if (auto why = refusal(cmd)) return {rejection(cmd, *why, now_ns)};
   return start(cmd, now_ns);
+}
+
+msg::CommandAck ModeManager::rejection(const msg::ModeCommand& cmd, const std::string& why,
+                                       std::uint64_t now_ns) const {
+  const std::string accepts = active_ ? std::string("LOCK") : allowed_commands(mode_);
+  std::ostringstream reason;
+  reason << why << "; mode " << msg::to_string(mode_) << " accepts: " << accepts;
+  return ack(cmd, AckStage::kRejected, now_ns, reason.str());
 }
 
 // Why `cmd` is rejected, in the order an operator would fix things.
@@ -36,10 +37,6 @@ std::optional<std::string> ModeManager::refusal(const msg::ModeCommand& cmd) con
   std::ostringstream why;
   const auto raw = static_cast<std::uint32_t>(cmd.requested_mode);
   if (cmd.command_id == 0) return "command id 0 is reserved (it means no command)";
-  if (ids_.contains(cmd.command_id)) {
-    why << "duplicate command id " << cmd.command_id;
-    return why.str();
-  }
   const auto kind = static_cast<std::uint32_t>(cmd.kind);
   if (kind >= msg::enum_count<msg::CommandKind>()) {
     why << "unknown command kind value " << kind;
@@ -186,6 +183,7 @@ msg::CommandAck ModeManager::ack(const msg::ModeCommand& cmd, AckStage stage, st
   a.issuer = truncated(cmd.issuer, msg::kIssuerMax);
   a.reason = truncated(reason, msg::kReasonMax);
   a.kind = cmd.kind;
+  a.ack_slot = msg::ack_slot_of(cmd.command_id);
   return a;
 }
 

@@ -1,6 +1,6 @@
 // The DDS-free decisions of the health process (src/health_node.hpp): the
-// plant's clamp report, the PlatformObservation, calibration runs and the
-// duplicate-command handling.
+// plant's clamp report, the PlatformObservation and calibration runs (the
+// command intake's own tests: command_intake_test.cpp).
 #include <gtest/gtest.h>
 
 #include "../src/health_node.hpp"
@@ -181,42 +181,10 @@ msg::ModeCommand command(std::uint64_t id, Mode requested) {
   return c;
 }
 
-TEST(CommandIntake, ADuplicateIdBecomesAnEventAndPublishesNoAck) {
-  ModeManager manager;
-  CommandIntake intake(ModeManagerConfig{}.command_id_window);
-  PlatformObservation obs;  // clamped, no fault, controllable
-  manager.update(obs, 0);
-  const auto first = intake.handle(manager, command(7, Mode::kLevitate), 10);
-  ASSERT_FALSE(first.event.has_value());
-  ASSERT_EQ(first.acks.size(), 2u);  // ACCEPTED, EXECUTING
-  EXPECT_EQ(first.acks.back().stage, msg::AckStage::kExecuting);
-  const auto state = manager.state();
-  const auto dup = intake.handle(manager, command(7, Mode::kLocked), 20);
-  EXPECT_TRUE(dup.acks.empty());  // the keyed ack of command 7 keeps EXECUTING
-  ASSERT_TRUE(dup.event.has_value());
-  EXPECT_EQ(dup.event->code, kDuplicateCommandEvent);
-  EXPECT_EQ(dup.event->severity, msg::Severity::kWarning);
-  EXPECT_NE(dup.event->text.find("duplicate command id 7"), std::string::npos) << dup.event->text;
-  EXPECT_EQ(manager.state(), state);  // and the mode manager did nothing
-}
-
-TEST(CommandIntake, OtherRejectionsArePublishedAsAcks) {
-  ModeManager manager;
-  CommandIntake intake(16);
-  const auto zero = intake.handle(manager, command(0, Mode::kLevitate), 10);
-  ASSERT_EQ(zero.acks.size(), 1u);
-  EXPECT_EQ(zero.acks[0].stage, msg::AckStage::kRejected);
-  EXPECT_FALSE(zero.event.has_value());
-  const auto not_allowed = intake.handle(manager, command(5, Mode::kIsolate), 20);
-  ASSERT_EQ(not_allowed.acks.size(), 1u);
-  EXPECT_EQ(not_allowed.acks[0].stage, msg::AckStage::kRejected);
-  EXPECT_FALSE(not_allowed.event.has_value());
-}
-
 // The helpers drive the real mode manager through lift-off and lock.
 TEST(Observation, PlantReportsCarryLevitateAndLockToCompletion) {
   ModeManager manager;
-  CommandIntake intake(16);
+  CommandIntake intake;
   ObservationInputs in;
   FdirAssessment fdir;
   std::uint64_t t = 0;

@@ -92,6 +92,7 @@ RC_GTEST_PROP(ModeCommandLifecycle, EveryAcceptedCommandFinishesAndStagesAreMono
   ModeManager m;
   Ledger ledger;
   std::set<std::uint64_t> submitted;
+  std::uint64_t next_id = 0;
   std::uint64_t t = 0;
   const int steps = *rc::gen::inRange(1, 120);
   for (int step = 0; step < steps; ++step) {
@@ -100,7 +101,8 @@ RC_GTEST_PROP(ModeCommandLifecycle, EveryAcceptedCommandFinishesAndStagesAreMono
     const int kind = *rc::gen::inRange(0, 10);
     if (kind < 4) {
       msg::ModeCommand c;
-      c.command_id = *rc::gen::inRange<std::uint64_t>(0, 25);
+      // Fresh ids (the intake drops repeats before the manager), now and then the reserved 0.
+      c.command_id = *rc::gen::weightedElement<bool>({{1, true}, {9, false}}) ? 0 : ++next_id;
       c.requested_mode = *rc::gen::weightedElement<Mode>({{3, Mode::kLevitate}, {3, Mode::kIsolate},
                                                           {3, Mode::kCalibrate}, {2, Mode::kLocked},
                                                           {1, Mode::kLocking}, {1, static_cast<Mode>(7)}});
@@ -112,9 +114,9 @@ RC_GTEST_PROP(ModeCommandLifecycle, EveryAcceptedCommandFinishesAndStagesAreMono
         RC_ASSERT(acks.size() == 1u);
         RC_ASSERT(m.state() == before);
       }
-      if (c.command_id == 0 || submitted.count(c.command_id)) {
+      if (c.command_id == 0) {
         const bool rejected_alone = acks.size() == 1u && acks[0].stage == AckStage::kRejected;
-        RC_ASSERT(rejected_alone);  // duplicates and id 0: not in the ledger
+        RC_ASSERT(rejected_alone);  // id 0: not in the ledger
         continue;
       }
       submitted.insert(c.command_id);

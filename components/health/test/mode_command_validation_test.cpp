@@ -1,6 +1,7 @@
-// Invalid commands are REJECTED with a reason and change nothing: unknown
-// ids and values, duplicates (within the bounded window), bad timeouts,
-// commands while another executes. Bad configuration is refused up front.
+// Invalid commands are REJECTED with a reason and change nothing: the
+// reserved id, unknown values, bad timeouts, commands while another
+// executes. Bad configuration is refused up front. (Duplicate ids, freshness
+// and rates are the intake's: command_gate_test.cpp, command_intake_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,27 +60,21 @@ TEST(ModeCommandValidation, CommandIdZeroIsReserved) {
   expect_rejected(m, command(0, Mode::kLevitate), "command id 0 is reserved");
 }
 
-TEST(ModeCommandValidation, DuplicateIdIsRejectedEvenAfterTheFirstFinished) {
+TEST(ModeCommandValidation, UnknownKindValueIsRejectedNamingTheValue) {
   ModeManager m(settle_only());
-  ASSERT_EQ(m.handle(command(7, Mode::kLocked), 0).back().stage, AckStage::kCompleted);
-  expect_rejected(m, command(7, Mode::kLocked), "duplicate command id 7");
-  expect_rejected(m, command(7, Mode::kLevitate), "duplicate command id 7");
+  msg::ModeCommand c = command(1, Mode::kLevitate);
+  c.kind = static_cast<msg::CommandKind>(7);
+  expect_rejected(m, c, "unknown command kind value 7");
 }
 
-TEST(ModeCommandValidation, RejectedIdCannotBeReusedEither) {
+// The ack echoes the values as sent: CommandAck carries them as numbers, so
+// an out-of-range one is representable on both stacks (mode.idl).
+TEST(ModeCommandValidation, RejectionAckEchoesTheOutOfRangeValueAndItsSlot) {
   ModeManager m(settle_only());
-  expect_rejected(m, command(8, Mode::kIsolate), "not allowed from LOCKED");
-  expect_rejected(m, command(8, Mode::kLevitate), "duplicate command id 8");
-}
-
-TEST(ModeCommandValidation, IdWindowForgetsTheOldestIdOnly) {
-  ModeManagerConfig cfg;
-  cfg.command_id_window = 3;
-  ModeManager m(cfg);
-  for (std::uint64_t id = 1; id <= 4; ++id) m.handle(command(id, Mode::kLocked), 0);  // id 1 falls out
-  expect_rejected(m, command(2, Mode::kLocked), "duplicate command id 2");
-  expect_rejected(m, command(4, Mode::kLocked), "duplicate command id 4");
-  EXPECT_EQ(m.handle(command(1, Mode::kLocked), 0).back().stage, AckStage::kCompleted);
+  const auto acks = m.handle(command(200, static_cast<Mode>(9)), 5);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(static_cast<std::uint32_t>(acks[0].requested_mode), 9u);
+  EXPECT_EQ(acks[0].ack_slot, 200 % msg::kAckSlots);
 }
 
 TEST(ModeCommandValidation, NegativeNonFiniteOrAbsurdTimeoutsAreRejected) {
@@ -128,7 +123,4 @@ TEST(ModeManagerConfigCheck, BadConfigurationThrowsNamingTheField) {
   c = {};
   c.settled.position_m = -1.0;
   expect_throw_naming(c, "settled.position_m");
-  c = {};
-  c.command_id_window = 0;
-  expect_throw_naming(c, "command_id_window");
 }

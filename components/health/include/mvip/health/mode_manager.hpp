@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "mvip/bus/messages.hpp"
-#include "mvip/health/command_id_window.hpp"
 #include "mvip/health/mode_manager_config.hpp"
 #include "mvip/health/platform_observation.hpp"
 #include "mvip/health/settle_tracker.hpp"
@@ -35,7 +34,13 @@ class ModeManager {
   // An ACK_FAULT command in EMERGENCY_LOCKED, once the fault has cleared,
   // completes at once and moves the mode to LOCKED; LEVITATE is refused in
   // EMERGENCY_LOCKED until then.
+  // Duplicate ids, freshness and rates are the CommandIntake's (one issuer's
+  // ids, not the manager's state): handle() judges the command itself.
   std::vector<msg::CommandAck> handle(const msg::ModeCommand& cmd, std::uint64_t now_ns);
+
+  // The REJECTED ack for `cmd` refused for `why` (by the intake): the reason
+  // names the current mode and the commands it accepts, like handle()'s.
+  msg::CommandAck rejection(const msg::ModeCommand& cmd, const std::string& why, std::uint64_t now_ns) const;
 
   // One observation: completes the executing command when its goal holds,
   // fails it once its deadline has passed.
@@ -95,7 +100,6 @@ class ModeManager {
   SettleTracker settle_;
   std::optional<double> lifted_off_since_s_;  // continuously lifted off since (the observation's clock)
   bool following_faded_ = false;  // lifted off for lift_off_follow_s: control no longer follows the stator
-  CommandIdWindow ids_;
   std::vector<msg::Event> events_;
   std::uint64_t event_seq_ = 0;
 };

@@ -44,7 +44,6 @@ struct ModeManagerConfig {
   // then, so it is judged on a floater free of the stator.
   double lift_off_follow_s = core::kLiftOffFollowFadeS;
   ModeTimeouts timeouts{};
-  std::size_t command_id_window = 256;  // recent ids remembered for duplicate rejection
 };
 
 }  // namespace mvip::health

@@ -27,14 +27,28 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 CommandClient::CommandClient(bus::Participant& participant, std::string issuer)
     : issuer_(std::move(issuer)),
       writer_(participant.create_writer(bus::topics::kModeCommand)),
-      acks_(participant, bus::topics::kCommandAck) {}
+      acks_(participant, bus::topics::kCommandAck),
+      modes_(participant.create_reader(bus::topics::kModeState)) {}
 
-void CommandClient::await_health() const {
+// Health's endpoints, then (within what is left of the match timeout) a
+// ModeState for the manager's clock: transient-local, it arrives with the
+// match. Without one the command goes out on the console's own clock.
+void CommandClient::await_health() {
   const auto start = Clock::now();
+  auto left = [&] {
+    return std::max(std::chrono::milliseconds(0),
+                    match_timeout_ - std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start));
+  };
   const bool reader = writer_->wait_for_readers(1, match_timeout_);
-  const auto left = std::max(std::chrono::milliseconds(0),
-                             match_timeout_ - std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start));
-  const bool acker = reader && acks_.wait_for_writers(1, left);
+  const bool acker = reader && acks_.wait_for_writers(1, left());
+  hear_mode_states();
+  if (reader && acker && !manager_clock_.known() && modes_->wait_for_writers(1, left())) {
+    const auto until = Clock::now() + left();
+    while (!manager_clock_.known() && Clock::now() < until) {
+      modes_->wait(until - Clock::now());
+      hear_mode_states();
+    }
+  }
   if (reader && acker) return;
   throw NoHealthError(fmt::format(
       "no health component answers: nothing {} within {:.1f} s; is mvip-health running on this DDS stack, "
@@ -42,13 +56,21 @@ void CommandClient::await_health() const {
       reader ? "writes mvip/command_ack" : "reads mvip/mode_command", seconds(match_timeout_)));
 }
 
-msg::ModeCommand CommandClient::make_command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s) const {
+void CommandClient::hear_mode_states() {
+  const auto now = runtime::monotonic_ns();
+  std::vector<msg::ModeState> states;
+  modes_->take_data(states);
+  for (const auto& s : states) manager_clock_.heard(s, now);
+}
+
+msg::ModeCommand CommandClient::make_command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s) {
+  hear_mode_states();
   msg::ModeCommand cmd;
   cmd.kind = kind;
   cmd.command_id = make_command_id();
   cmd.requested_mode = mode;
   cmd.issuer = issuer_;
-  cmd.issued_ns = runtime::monotonic_ns();
+  cmd.issued_ns = manager_clock_.now_ns(runtime::monotonic_ns());
   cmd.timeout_s = goal_timeout_s;
   return cmd;
 }

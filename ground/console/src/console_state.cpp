@@ -6,7 +6,9 @@
 
 namespace mvip::ground {
 
-void ConsoleState::on_mode_state(const msg::ModeState& state) { mode_state_ = state; }
+void ConsoleState::on_mode_state(const msg::ModeState& state) {
+  if (runtime::ModeStateSequence::applies(sequence_.judge(state))) mode_state_ = state;
+}
 
 void ConsoleState::on_health(const msg::HealthStatus& status, std::uint64_t heard_ns) {
   components_[status.component_name] = HeardHealth{status, heard_ns, true};
@@ -19,7 +21,15 @@ void ConsoleState::on_health_gone(const std::string& component) {
 
 void ConsoleState::on_ack(const msg::CommandAck& ack) {
   const auto [it, inserted] = acks_.try_emplace(ack.command_id, ack);
-  if (!inserted && stage_rank(ack.stage) >= stage_rank(it->second.stage)) it->second = ack;
+  if (!inserted) {
+    if (stage_rank(ack.stage) >= stage_rank(it->second.stage)) it->second = ack;
+    return;
+  }
+  ack_order_.push_back(ack.command_id);
+  if (ack_order_.size() > kCommandsKept) {
+    acks_.erase(ack_order_.front());
+    ack_order_.pop_front();
+  }
 }
 
 void ConsoleState::on_event(const msg::Event& event) {

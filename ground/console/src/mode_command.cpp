@@ -71,27 +71,29 @@ std::string valid_mode_names() {
   return names;
 }
 
-std::uint64_t command_id_from(std::uint64_t wall_ns, std::uint32_t pid, std::uint64_t counter) {
-  return splitmix64(wall_ns ^ splitmix64(pid)) + counter;
+std::uint64_t next_command_id(std::uint64_t previous, std::uint64_t wall_ms, std::uint16_t tag) {
+  const std::uint64_t previous_ms = previous >> 16;
+  const std::uint64_t floor_ms = previous == 0 ? 1 : previous_ms + 1;
+  const std::uint64_t ms = std::max<std::uint64_t>(wall_ms & 0xFFFF'FFFF'FFFFull, floor_ms);
+  return ms << 16 | tag;
 }
 
 std::uint64_t make_command_id() {
-  // The base is drawn again whenever the pid changes, so a forked child
-  // (same memory, same counter) does not repeat its parent's ids.
+  // The tag is drawn again whenever the pid changes, so a forked child
+  // (same memory, same last id) does not repeat its parent's ids.
   static std::mutex mutex;
   static pid_t owner = 0;
-  static std::uint64_t base_ns = 0;
-  static std::uint64_t counter = 0;
+  static std::uint16_t tag = 0;
+  static std::uint64_t last = 0;
   std::lock_guard lock(mutex);
   const pid_t pid = ::getpid();
   if (pid != owner) {
     owner = pid;
-    base_ns = wall_clock_ns();
-    counter = 0;
+    tag = static_cast<std::uint16_t>(splitmix64(wall_clock_ns() ^ splitmix64(static_cast<std::uint64_t>(pid))));
+    last = 0;
   }
-  std::uint64_t id = 0;
-  while (id == 0) id = command_id_from(base_ns, static_cast<std::uint32_t>(pid), counter++);
-  return id;
+  last = next_command_id(last, wall_clock_ns() / 1'000'000, tag);
+  return last;
 }
 
 std::chrono::milliseconds default_ack_wait(msg::Mode mode, double goal_timeout_s) {

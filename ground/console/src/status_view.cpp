@@ -94,9 +94,12 @@ std::string format_history(std::vector<msg::CommandAck> acks) {
 std::string format_status(const ConsoleState& state, std::uint64_t now_ns) {
   std::string out;
   if (const auto& m = state.mode_state()) {
-    out += fmt::format("mode         {}  (seq {}, active command {})\n", msg::to_string(m->mode), m->seq,
-                       m->active_command_id == 0 ? std::string("none") : std::to_string(m->active_command_id));
+    out += fmt::format("mode         {}  (epoch {} seq {}, active command {})\n", msg::to_string(m->mode), m->epoch,
+                       m->seq, m->active_command_id == 0 ? std::string("none") : std::to_string(m->active_command_id));
     out += "coil health  " + format_coil_mask(m->coil_health_mask) + "\n";
+    out += fmt::format("commands     {} received: {} accepted, {} rejected ({} over the rate, {} stale), {} duplicates\n",
+                       m->commands_received, m->commands_accepted, m->commands_rejected, m->commands_rate_limited,
+                       m->commands_stale, m->commands_duplicate);
   } else {
     out += "mode         unknown (no ModeState heard: is mvip-health running?)\n";
   }
@@ -115,8 +118,12 @@ nlohmann::json status_json(const ConsoleState& state, std::uint64_t now_ns) {
   if (const auto& m = state.mode_state()) {
     nlohmann::json coils = nlohmann::json::array();
     for (int c = 0; c < 8; ++c) coils.push_back(((m->coil_health_mask >> c) & 1u) != 0);
-    j["mode"] = {{"mode", msg::to_string(m->mode)}, {"seq", m->seq}, {"active_command_id", m->active_command_id},
-                 {"coil_health_mask", m->coil_health_mask}, {"coil_healthy", coils}};
+    j["mode"] = {{"mode", msg::to_string(m->mode)}, {"epoch", m->epoch}, {"seq", m->seq},
+                 {"active_command_id", m->active_command_id}, {"coil_health_mask", m->coil_health_mask},
+                 {"coil_healthy", coils},
+                 {"commands", {{"received", m->commands_received}, {"accepted", m->commands_accepted},
+                               {"rejected", m->commands_rejected}, {"rate_limited", m->commands_rate_limited},
+                               {"stale", m->commands_stale}, {"duplicate", m->commands_duplicate}}}};
   }
   j["components"] = nlohmann::json::array();
   for (const auto& [name, h] : state.components()) {

@@ -93,13 +93,20 @@ TEST(StatusView, HistoryPrintsTheSameWhateverOrderTheAcksCameIn) {
 TEST(StatusView, ScreenAndJsonCarryModeComponentsCoilsAndAcks) {
   ConsoleState s;
   msg::ModeState m;
+  m.epoch = 3;
+  m.seq = 1;
   m.mode = msg::Mode::kLevitate;
   m.coil_health_mask = 0xFE;
+  m.commands_received = 9;
+  m.commands_rejected = 4;
+  m.commands_rate_limited = 2;
   s.on_mode_state(m);
   s.on_health(health("control", msg::ComponentState::kDegraded), 1 * kSecond);
   s.on_ack(ack(4, msg::AckStage::kRejected, 1, "busy"));
   const auto text = format_status(s, 3 * kSecond);
-  EXPECT_NE(text.find("mode         LEVITATE"), std::string::npos) << text;
+  EXPECT_NE(text.find("mode         LEVITATE  (epoch 3 seq 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("9 received: 0 accepted, 4 rejected (2 over the rate, 0 stale), 0 duplicates"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("1:FAIL 2:ok"), std::string::npos) << text;
   EXPECT_NE(text.find("DEGRADED"), std::string::npos) << text;
   EXPECT_NE(text.find("2.0 s"), std::string::npos) << text;  // heard 2 s before now
@@ -109,6 +116,43 @@ TEST(StatusView, ScreenAndJsonCarryModeComponentsCoilsAndAcks) {
   EXPECT_EQ(j["components"][0]["name"], "control");
   EXPECT_DOUBLE_EQ(j["components"][0]["heard_s_ago"].get<double>(), 2.0);
   EXPECT_EQ(j["acks"][0]["reason"], "busy");
+  EXPECT_EQ(j["mode"]["commands"]["rate_limited"], 2);
+}
+
+// The console applies ModeState as every flight component does
+// (runtime::ModeStateSequence): a repeat, an older sample or a stranger's
+// epoch-0 sample does not replace the mode it shows.
+TEST(ConsoleState, AppliesModeStateOnlyInSequence) {
+  ConsoleState s;
+  msg::ModeState isolate;
+  isolate.epoch = 5;
+  isolate.seq = 7;
+  isolate.mode = msg::Mode::kIsolate;
+  s.on_mode_state(isolate);
+  msg::ModeState forged = isolate;
+  forged.epoch = 0;
+  forged.seq = 100;
+  forged.mode = msg::Mode::kLevitate;
+  s.on_mode_state(forged);
+  msg::ModeState older = isolate;
+  older.seq = 6;
+  older.mode = msg::Mode::kLocked;
+  s.on_mode_state(older);
+  ASSERT_TRUE(s.mode_state());
+  EXPECT_EQ(s.mode_state()->mode, msg::Mode::kIsolate);
+  EXPECT_EQ(s.mode_states_refused(), 2u);
+}
+
+// A flood of commands does not grow the console's memory: it keeps the last
+// stage of the newest kCommandsKept commands.
+TEST(ConsoleState, KeepsABoundedNumberOfCommands) {
+  ConsoleState s;
+  const std::size_t n = ConsoleState::kCommandsKept + 100;
+  for (std::uint64_t id = 1; id <= n; ++id) s.on_ack(ack(id, msg::AckStage::kRejected, id, "junk"));
+  const auto acks = s.acks();
+  ASSERT_EQ(acks.size(), ConsoleState::kCommandsKept);
+  EXPECT_EQ(acks.front().command_id, 101u);  // the oldest 100 went first
+  EXPECT_EQ(acks.back().command_id, n);
 }
 
 TEST(StatusView, ShowsEachProcessCpuAndTheLoopsLastSecond) {

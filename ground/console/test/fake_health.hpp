@@ -77,6 +77,7 @@ class FakeHealth {
       a.current_mode = stage == msg::AckStage::kCompleted ? c.requested_mode : msg::Mode::kLocked;
       a.stamp_ns = runtime::monotonic_ns();
       a.issuer = c.issuer;
+      a.ack_slot = msg::ack_slot_of(c.command_id);
       if (stage == msg::AckStage::kRejected || stage == msg::AckStage::kFailed) a.reason = reason;
       acks_->write(a);
       std::this_thread::sleep_for(std::chrono::milliseconds(40));
@@ -86,7 +87,9 @@ class FakeHealth {
   void publish_state() {
     msg::ModeState m;
     m.seq = ++seq_;
+    m.epoch = 1;
     m.stamp_ns = runtime::monotonic_ns();
+    m.clock_ns = m.stamp_ns;
     m.coil_health_mask = 0xFB;  // coil 3 out
     modes_->write(m);
     msg::HealthStatus h;

@@ -47,11 +47,25 @@ TEST(CommandId, ManyCallsGiveDistinctNonZeroIds) {
   }
 }
 
-TEST(CommandId, TheMixSeparatesProcessesAndRuns) {
-  // Same start time, different pids; same pid, different start times.
-  EXPECT_NE(command_id_from(1000, 41, 0), command_id_from(1000, 42, 0));
-  EXPECT_NE(command_id_from(1000, 41, 0), command_id_from(1001, 41, 0));
-  EXPECT_EQ(command_id_from(1000, 41, 5), command_id_from(1000, 41, 0) + 5);
+TEST(CommandId, IncreasesWithTheWallClockAndKeepsTheProcessTag) {
+  const auto first = next_command_id(0, 1000, 0x2a);
+  EXPECT_EQ(first, (1000ull << 16) | 0x2a);
+  EXPECT_EQ(next_command_id(first, 1005, 0x2a), (1005ull << 16) | 0x2a);  // the clock moved on
+  // Two in one millisecond, or a clock that went back: still above the previous one.
+  EXPECT_EQ(next_command_id(first, 1000, 0x2a), (1001ull << 16) | 0x2a);
+  EXPECT_EQ(next_command_id(first, 10, 0x2a), (1001ull << 16) | 0x2a);
+  // Another process in the same millisecond: another id, the same order of magnitude.
+  EXPECT_NE(next_command_id(0, 1000, 0x2b), first);
+  EXPECT_NE(next_command_id(0, 0, 0), 0u);
+}
+
+TEST(CommandId, SuccessiveIdsOfOneProcessIncrease) {
+  std::uint64_t previous = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const auto id = make_command_id();
+    ASSERT_GT(id, previous);
+    previous = id;
+  }
 }
 
 TEST(CommandId, AForkedChildDoesNotRepeatItsParentsIds) {

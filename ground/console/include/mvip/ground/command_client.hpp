@@ -1,6 +1,7 @@
 // Sends one ModeCommand and follows its acks: the bus adapter around
-// AckTracker. One client per console process; it owns a Writer<ModeCommand>
-// and an Inbox<CommandAck> on the participant it is given.
+// AckTracker. One client per console process; it owns a Writer<ModeCommand>,
+// an Inbox<CommandAck> and a Reader<ModeState> (for the manager's clock,
+// which issued_ns is on) on the participant it is given.
 #pragma once
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "mvip/bus/participant.hpp"
 #include "mvip/ground/ack_tracker.hpp"
 #include "mvip/ground/inbox.hpp"
+#include "mvip/ground/manager_clock.hpp"
 
 namespace mvip::ground {
 
@@ -47,12 +49,17 @@ class CommandClient {
   std::uint64_t last_command_id() const { return last_id_; }
 
  private:
-  void await_health() const;
-  msg::ModeCommand make_command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s) const;
+  void await_health();
+  void hear_mode_states();
+  msg::ModeCommand make_command(msg::CommandKind kind, msg::Mode mode, double goal_timeout_s);
 
   std::string issuer_;
   std::unique_ptr<bus::Writer<msg::ModeCommand>> writer_;
   Inbox<msg::CommandAck> acks_;
+  // A plain reader, taken only when a command is made: its keep-last history
+  // bounds what an idle client holds (an Inbox would queue every 1 Hz sample).
+  std::unique_ptr<bus::Reader<msg::ModeState>> modes_;
+  ManagerClock manager_clock_;
   std::chrono::milliseconds match_timeout_{5000};
   std::uint64_t last_id_ = 0;
   std::function<void(const msg::ModeCommand&)> on_sent_;

@@ -26,14 +26,18 @@ std::string command_name(const msg::CommandAck& ack);
 // "levitate, isolate, calibrate, lock": for help texts and error messages.
 std::string valid_mode_names();
 
-// Unique across processes and runs, never 0 (0 is reserved: "no command").
-// Thread-safe; a forked child gets ids of its own.
+// The next command id of this process: increasing (the mode manager drops
+// an id not above its issuer's last, docs/operations.md "Command intake"),
+// increasing across the runs of one computer too (it follows the wall
+// clock), unique across processes (the low 16 bits are the process's own).
+// Never 0. Thread-safe; a forked child gets ids of its own.
 std::uint64_t make_command_id();
 
-// The pure part of make_command_id: the `counter`-th id of a process whose
-// first id was drawn at `wall_ns` by `pid`. Distinct counters give distinct
-// ids; the mix spreads processes and runs over the whole 64-bit space.
-std::uint64_t command_id_from(std::uint64_t wall_ns, std::uint32_t pid, std::uint64_t counter);
+// The pure part of make_command_id: the wall clock's milliseconds in the
+// high 48 bits and the process's `tag` in the low 16, above `previous` (an
+// earlier id of the same tag): the millisecond part goes one past the
+// previous one's when the clock has not moved on (or went back).
+std::uint64_t next_command_id(std::uint64_t previous, std::uint64_t wall_ms, std::uint16_t tag);
 
 // How long the console follows a command's acks: its goal timeout (or health's
 // default for the mode when 0) plus a margin for the last ack to travel.

@@ -5,8 +5,18 @@
 // stays in ISOLATE; the authorised console still commands. On the Fast DDS
 // system and on the mixed one (flight on Cyclone, console on Fast DDS, as
 // deployment/mixed-stack.yaml).
+//
+// Issue 14 item 5, on the same systems: a holder of a valid console identity
+// floods health with 100,000 junk commands (command_flood.hpp: out-of-range
+// values, stale, over the rate, replays of the console's last command).
+// Every one health answers is REJECTED with a reason, the counters in
+// ModeState add up, the replays are never executed, the platform stays in
+// ISOLATE, ModeState is still heard, and the authorised console then LOCKs.
 #include <gtest/gtest.h>
 
+#include "command_flood.hpp"
+#include "mvip/ground/inbox.hpp"
+#include "mvip/runtime/clock.hpp"
 #include "security_test_support.hpp"
 #include "system_test_support.hpp"
 
@@ -30,7 +40,7 @@ msg::ModeCommand lock(std::uint64_t id) {
   c.command_id = id;
   c.requested_mode = msg::Mode::kLocked;
   c.issuer = "it";  // the authorised client's issuer: only the identity tells them apart
-  c.issued_ns = 0;
+  c.issued_ns = runtime::monotonic_ns();  // fresh: only the identity stops it
   return c;
 }
 
@@ -95,6 +105,95 @@ TEST_P(Outsiders, CannotCommandAndTheConsoleStillCan) {
   ASSERT_TRUE(s.completes(msg::Mode::kLocked)) << "the authorised console no longer commands";
   EXPECT_EQ(s.probe.mode_state()->mode, msg::Mode::kLocked);
 }
+
+// Health's counters once they stop moving (its intake drains the flood at
+// up to 256 commands per 10 ms step), bounded by `bound`.
+msg::ModeState settled_counters(integration::PlatformProbe& probe, std::chrono::seconds bound) {
+  const auto until = std::chrono::steady_clock::now() + bound;
+  auto last = probe.mode_state().value_or(msg::ModeState{});
+  int still = 0;
+  while (std::chrono::steady_clock::now() < until && still < 3) {
+    std::this_thread::sleep_for(1s);
+    const auto now = probe.mode_state().value_or(msg::ModeState{});
+    still = now.commands_received == last.commands_received ? still + 1 : 0;
+    last = now;
+  }
+  return last;
+}
+
+constexpr std::uint64_t kFloodCommands = 100'000;
+
+class Flood : public ::testing::TestWithParam<SystemCase> {};
+
+TEST_P(Flood, LeavesTheModeAndTheConsolesCommandingIntact) {
+  const auto& c = GetParam();
+  integration::FlightSystemSpec spec;
+  spec.domain = c.domain;
+  spec.default_stack = c.flight_stack;
+  RunningSystem s(spec, c.console_stack);
+  std::optional<msg::ModeCommand> isolate;
+  s.client.on_sent([&](const msg::ModeCommand& cmd) { isolate = cmd; });
+  ASSERT_TRUE(integration::ready(s));
+  ASSERT_TRUE(s.completes(msg::Mode::kLevitate));
+  ASSERT_TRUE(s.completes(msg::Mode::kIsolate));
+  ASSERT_TRUE(isolate.has_value());
+  ground::Inbox<msg::CommandAck> acks(s.probe.participant(), bus::topics::kCommandAck);
+  const auto before = s.probe.mode_state().value();
+
+  auto flooder_config = secured_config(s.system.security_dir(), "console", bus::parse_stack(c.console_stack), c.domain);
+  flooder_config.partitions.clear();
+  auto flooder = bus::create_participant(flooder_config);
+  auto writer = flooder->create_writer(bus::topics::kModeCommand);
+  ASSERT_TRUE(writer->wait_for_readers(1, 10s));
+  const auto sent = security_test::flood(*writer, kFloodCommands, &*isolate);
+  const std::uint64_t flood_end_ns = runtime::monotonic_ns();
+  std::printf("  flood: %llu written, %llu refused by the writer, %.1f s\n",
+              static_cast<unsigned long long>(sent.written), static_cast<unsigned long long>(sent.refused),
+              sent.seconds);
+  ASSERT_GT(sent.written, kFloodCommands / 2) << "the flood did not get through";
+
+  const auto after = settled_counters(s.probe, 120s);
+  const auto delta = [&](std::uint64_t msg::ModeState::*f) { return after.*f - before.*f; };
+  EXPECT_EQ(delta(&msg::ModeState::commands_received), sent.written) << s.system.logs();
+  EXPECT_EQ(delta(&msg::ModeState::commands_accepted), 0u);
+  EXPECT_EQ(delta(&msg::ModeState::commands_rejected) + delta(&msg::ModeState::commands_duplicate), sent.written);
+  EXPECT_GT(delta(&msg::ModeState::commands_rate_limited), 0u);
+  EXPECT_GT(delta(&msg::ModeState::commands_stale), 0u);
+  EXPECT_GT(delta(&msg::ModeState::commands_duplicate), 0u);
+  // The platform did not move, and ModeState is still heard after the flood.
+  EXPECT_EQ(after.mode, msg::Mode::kIsolate) << s.system.logs();
+  EXPECT_EQ(after.active_command_id, 0u);
+  EXPECT_EQ(after.epoch, before.epoch) << "health restarted";
+  EXPECT_GT(after.clock_ns, flood_end_ns) << "no ModeState heard since the flood";
+
+  std::uint64_t junk_acks = 0, victim_rejections = 0, victim_accepts = 0;
+  for (const auto& a : acks.drain()) {
+    if (!a.info.valid_data) continue;
+    if (a.data.command_id == isolate->command_id) {
+      victim_rejections += a.data.stage == msg::AckStage::kRejected;
+      victim_accepts += a.data.stage == msg::AckStage::kAccepted;
+      continue;
+    }
+    if (!security_test::is_junk_id(a.data.command_id, kFloodCommands)) continue;
+    ++junk_acks;
+    EXPECT_EQ(a.data.stage, msg::AckStage::kRejected) << "junk command " << a.data.command_id;
+    EXPECT_FALSE(a.data.reason.empty()) << "junk command " << a.data.command_id << " rejected without a reason";
+  }
+  EXPECT_GT(junk_acks, 0u) << "no ack of a junk command heard";
+  // Replays of the ISOLATE command: dropped as duplicates (or, past the
+  // freshness window, stale), never executed again.
+  EXPECT_LE(victim_accepts, 1u) << "a replay of command " << isolate->command_id << " was accepted";
+  std::printf("  %llu junk acks heard, %llu stale rejections of the replayed command\n",
+              static_cast<unsigned long long>(junk_acks), static_cast<unsigned long long>(victim_rejections));
+
+  ASSERT_TRUE(s.completes(msg::Mode::kLocked)) << "the authorised console no longer commands";
+  EXPECT_EQ(s.probe.mode_state()->mode, msg::Mode::kLocked);
+}
+
+INSTANTIATE_TEST_SUITE_P(Systems, Flood,
+                         ::testing::Values(SystemCase{"fast", 69, "fast", "fast"},
+                                           SystemCase{"mixed_stack", 70, "cyclone", "fast"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(Systems, Outsiders,
                          ::testing::Values(SystemCase{"fast", 67, "fast", "fast"},

@@ -59,7 +59,9 @@ done
 sleep 5
 ground mode levitate >>"$OUT/commands.log" 2>&1
 ground mode isolate >>"$OUT/commands.log" 2>&1
-ground watch --duration 300 >/dev/null 2>"$OUT/watch.log" &
+# Not through ground(): a backgrounded shell function is a subshell, and its
+# pid would be the subshell's.
+"$BUILD/ground/console/mvip-ground" watch --duration 300 --dds "$DDS" --domain "$DOMAIN" >/dev/null 2>"$OUT/watch.log" &
 WATCH=$!
 PIDS+=($WATCH)
 sleep 20  # the console's discovery, history and allocator settle
@@ -67,7 +69,7 @@ HEALTH=$(health_pid)
 health_before=$(rss_kb "$HEALTH")
 console_before=$(rss_kb "$WATCH")
 "$FLOOD" --dds "$DDS" --domain "$DOMAIN" --count "$COUNT" --log-level warn | tee "$OUT/flood.log"
-sleep 30  # health drains the flood (up to 256 commands per 10 ms step), the console its acks
+sleep 30  # health drains the rest (up to 256 commands per 10 ms step), the console its acks
 health_after=$(rss_kb "$HEALTH")
 console_after=$(rss_kb "$WATCH")
 ground status >"$OUT/status.txt" 2>&1 || true

@@ -89,7 +89,7 @@ TEST(WebFeed, CoilCurrentsAreDecimatedToOneInTen) {
 TEST(WebFeed, ThePanelShowsModeStagesEventsAndTheLimitFlagsOfTheLatestTelemetry) {
   WebFeed feed(TelemetryLimitsConfig{}, 60);
   ConsoleState state;
-  state.on_mode_state({1, 1, msg::Mode::kIsolate, 0xFE, 7});
+  state.on_mode_state({1, 1, msg::Mode::kIsolate, 0xFE, 7, /*epoch*/ 1});  // a mode manager's: the console refuses epoch 0
   msg::CommandAck ack;
   ack.command_id = 7;
   ack.stage = msg::AckStage::kCompleted;

@@ -168,7 +168,7 @@ TEST(Matcher, StrictDisposalNeedsTheRightInstanceTolerantOnlyReports) {
     for (int i : {0, 1, 2}) ASSERT_EQ(m.accept(data(steps[i].sample)), std::nullopt);
     const bool strict = check == DisposeCheck::kStrict;
     auto phantom = steps[0].sample;
-    phantom.command_id = 12345;  // an instance never written
+    phantom.ack_slot = 40;  // an instance (ack slot) never written
     EXPECT_EQ(m.accept(disposal(phantom)).has_value(), strict) << "phantom disposal";
     EXPECT_TRUE(m.accept(disposal(steps[0].sample)).has_value()) << "live instance A reported disposed";
     EXPECT_EQ(m.accept(data(steps[5].sample)).has_value(), strict) << "B revived without its disposal";

@@ -59,7 +59,8 @@ url_in() {
 descriptor="$ROOT/deployment/sim-single-host.yaml"
 export MVIP_SECURITY=on MVIP_SECURITY_DIR="$work/security"
 "$BUILD/deployment/pki/mvip-pki" init --dir "$MVIP_SECURITY_DIR" "$descriptor" --domain "$DOMAIN" >/dev/null
-run_for=$((SECONDS_LIVE + 90))
+# bounds, not timings: three Open MCT pages load in 10-60 s each beside the loop
+run_for=$((SECONDS_LIVE + 300))
 "$BUILD/deployment/launcher/mvip-launch" "$descriptor" --domain "$DOMAIN" --run-for "$run_for" \
   --run-dir "$work/run" --security-dir "$MVIP_SECURITY_DIR" >"$work/launch.log" 2>&1 &
 pids+=($!)

@@ -58,6 +58,7 @@ try {
       };
     });
     opened.push(page);
+    console.error(`web-pages-bench: page ${i + 1} of ${pages} open`);
   }
   await sleep(5000);  // warm-up: Open MCT's first plot requests and layout
   for (const p of opened) await p.evaluate(() => { window.bench.hist.fill(0); window.bench.points = 0; });

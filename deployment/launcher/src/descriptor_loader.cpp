@@ -31,8 +31,14 @@ Computer read_computer(const Fields& f) {
 }
 
 Partition read_partition(const Fields& f) {
+  // DDS partitions were passed on and read by nothing: isolation is by domain
+  // and by DDS Security's access control (docs/deployment.md, "Known limits").
+  if (f.has("dds_partitions")) {
+    f.fail("dds_partitions", "is not supported: separate systems by domain; who may read and write what is set by "
+                             "the permissions (docs/security.md)");
+  }
   f.only({"name", "computer", "cpus", "priority", "memory_limit_mb", "lock_memory", "realtime", "dds", "domain",
-          "dds_partitions", "shared_memory"});
+          "shared_memory"});
   Partition p;
   p.name = f.text("name");
   p.computer = f.text("computer");
@@ -54,7 +60,6 @@ Partition read_partition(const Fields& f) {
   p.dds = f.text("dds", "fast");
   if (p.dds != "fast" && p.dds != "cyclone") f.fail("dds", "'" + p.dds + "' is not a DDS stack (fast or cyclone)");
   p.domain = static_cast<std::uint32_t>(f.integer("domain", 0, 232, 0));
-  p.dds_partitions = f.texts("dds_partitions");
   p.shared_memory = f.boolean("shared_memory", false);
   return p;
 }

@@ -126,12 +126,6 @@ ProcessPlan plan_process(const Descriptor& d, const ProcessSpec& spec, const Pla
     append_parameters(p.argv, c);
   }
   p.env = dds_environment(computer, partition, o);
-  // Only the bus reads this; see docs/deployment.md "DDS partitions".
-  if (!partition.dds_partitions.empty()) {
-    std::string joined;
-    for (const auto& name : partition.dds_partitions) joined += (joined.empty() ? "" : ",") + name;
-    p.env.emplace_back("MVIP_DDS_PARTITIONS", joined);
-  }
   if (d.security) {
     p.env.emplace_back("MVIP_SECURITY", "on");
     p.env.emplace_back("MVIP_SECURITY_DIR", o.security_dir.empty() ? o.run_dir + "/security" : o.security_dir);

@@ -10,7 +10,7 @@ computers:
   - {name: a, interface: eth0, address: 10.0.0.1}
   - {name: b}
 partitions:
-  - {name: flight, computer: a, cpus: [1], priority: 50, dds: cyclone, domain: 7, dds_partitions: [x]}
+  - {name: flight, computer: a, cpus: [1], priority: 50, dds: cyclone, domain: 7}
   - {name: ops, computer: b}
 processes:
   - name: loop
@@ -74,6 +74,8 @@ TEST(Descriptor, ErrorsNameLineAndKey) {
   EXPECT_NE(error_of(with("name: t\n", "")).find("has no 'name'"), std::string::npos);
   EXPECT_NE(error_of(with("{name: b}", "{name: a}")).find("duplicate computer name 'a'"), std::string::npos);
   EXPECT_NE(error_of("a: [").find("d.yaml:"), std::string::npos);
+  EXPECT_NE(error_of(with("domain: 7}", "domain: 7, dds_partitions: [x]}")).find("'dds_partitions'"), std::string::npos)
+      << "read by nothing: refused, not silently ignored";
 }
 
 // tests/fuzz/regressions/descriptor: a key that is a list or a mapping.
@@ -84,10 +86,10 @@ TEST(Descriptor, NonTextKeyIsADescriptorError) {
 
 TEST(Descriptor, SharedMemoryIsABooleanOffByDefault) {
   EXPECT_FALSE(parse_descriptor(kGood, "d.yaml").partition("flight").shared_memory);
-  EXPECT_TRUE(parse_descriptor(with("domain: 7,", "domain: 7, shared_memory: true,"), "d.yaml").partition("flight").shared_memory);
-  EXPECT_NE(error_of(with("domain: 7,", "domain: 7, shared_memory: iceoryx,")).find("d.yaml:6: 'shared_memory'"),
+  EXPECT_TRUE(parse_descriptor(with("domain: 7}", "domain: 7, shared_memory: true}"), "d.yaml").partition("flight").shared_memory);
+  EXPECT_NE(error_of(with("domain: 7}", "domain: 7, shared_memory: iceoryx}")).find("d.yaml:6: 'shared_memory'"),
             std::string::npos)
-      << error_of(with("domain: 7,", "domain: 7, shared_memory: iceoryx,"));
+      << error_of(with("domain: 7}", "domain: 7, shared_memory: iceoryx}"));
 }
 
 TEST(Descriptor, OneComponentTwiceOnADomainIsRefused) {

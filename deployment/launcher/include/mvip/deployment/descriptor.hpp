@@ -40,7 +40,6 @@ struct Partition {
   bool realtime_required = true;
   std::string dds = "fast";                  // fast | cyclone
   std::uint32_t domain = 0;
-  std::vector<std::string> dds_partitions;
   // Same-host delivery through shared memory next to UDP (docs/deployment.md):
   // Fast DDS's SHM transport; Cyclone DDS's iceoryx, for which the launcher
   // starts and supervises the iceoryx RouDi daemon on the computer.

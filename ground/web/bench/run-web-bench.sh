@@ -88,11 +88,10 @@ synth="$BUILD/ground/archive/test/mvip-archive-synth"
 pids+=($!)
 base=$(url_in "$work/archive-serve.log" 240) base=${base%%/?token=*}
 query="$base/api/history?key=telemetry.pose%5B0%5D&start=0&end=1e15&size=1400"
-times=() points=0
-for _ in 1 2 3 4 5; do
-  times+=("$(curl -s -o "$work/history.json" -w '%{time_total}' "$query")")
-  points=$(node -e 'const a=JSON.parse(require("fs").readFileSync(process.argv[1]));console.log(a.length, ((a[a.length-1].timestamp-a[0].timestamp)/1000).toFixed(0))' "$work/history.json")
-done
+times=()
+for _ in 1 2 3 4 5; do times+=("$(curl -s -o "$work/history.json" -w '%{time_total}' "$query")"); done
+# what the (identical) answers hold: count and span of the returned points
+points=$(node -e 'const a=JSON.parse(require("fs").readFileSync(process.argv[1]));console.log(a.length, ((a[a.length-1].timestamp-a[0].timestamp)/1000).toFixed(0))' "$work/history.json")
 history_max=$(printf '%s\n' "${times[@]}" | sort -g | tail -1)
 history_median=$(printf '%s\n' "${times[@]}" | sort -g | sed -n 3p)
 

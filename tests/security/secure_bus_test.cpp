@@ -52,8 +52,13 @@ TEST_P(SecureBus, CommandAndAckCrossWithIdentitiesOfOneCa) {
   auto acks_out = health->create_writer(bus::topics::kCommandAck);
   auto writer = console->create_writer(bus::topics::kModeCommand);
   auto acks_in = console->create_reader(bus::topics::kCommandAck);
+  // Both ends of both topics: a writer sees the reader before the reader has
+  // the writer's keys and match (Fast DDS writer, Cyclone reader above all),
+  // and a volatile sample written in between is lost for good.
   ASSERT_TRUE(writer->wait_for_readers(1, 15s)) << "the secure handshake did not complete";
+  ASSERT_TRUE(commands->wait_for_writers(1, 15s)) << "health never matched the console's writer";
   ASSERT_TRUE(acks_out->wait_for_readers(1, 15s));
+  ASSERT_TRUE(acks_in->wait_for_writers(1, 15s)) << "the console never matched health's ack writer";
   msg::ModeCommand cmd;
   cmd.command_id = 7;
   cmd.requested_mode = msg::Mode::kIsolate;

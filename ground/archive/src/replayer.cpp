@@ -87,7 +87,11 @@ ReplayReport replay(ArchiveReader& archive, bus::Participant& participant, const
       report.topics_without_readers.push_back(archive.topic(id)->name);
     }
   }
-  std::this_thread::sleep_for(options.settle);
+  if (options.start_gate) {
+    options.start_gate();
+  } else {
+    std::this_thread::sleep_for(options.settle);
+  }
 
   SampleFilter filter;
   filter.from_s = options.from_s;

@@ -1,6 +1,7 @@
 #include "mvip/archive/tool_main.hpp"
 
 #include <iostream>
+#include <string>
 
 #include "mvip/archive/sqlite.hpp"
 #include "mvip/bus/participant_config.hpp"
@@ -24,6 +25,12 @@ int tool_main(CLI::App& app, int argc, char** argv, const std::function<int()>& 
     std::cerr << tool << ": error: " << e.what() << "\n";
     return 2;
   }
+}
+
+void wait_for_start_line(const std::string& tool) {
+  std::cerr << tool << ": writers matched; waiting for a line on standard input to start" << std::endl;
+  std::string line;
+  std::getline(std::cin, line);
 }
 
 }  // namespace mvip::archive

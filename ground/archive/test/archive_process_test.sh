@@ -57,14 +57,39 @@ expect_samples() {  # archive count
   "$archive" info "$1" | grep -q "samples: $2\$" || fail "$1 does not hold $2 samples: $("$archive" info "$1")"
 }
 
+# Runs a publisher with --start-paused and starts it once the recorder of
+# `archive` matched one writer per topic it records: the two-sided match
+# that the publisher alone cannot see (docs/interop.md). Bounded: 20 s.
+publish_when_recorder_matched() {  # archive publisher [args]
+  local log
+  log=$(log_of "$1"); shift
+  local go=$work/go
+  rm -f "$go" && mkfifo "$go"
+  exec 3<>"$go"
+  timeout 30 "$@" --start-paused <"$go" &
+  local publisher=$!
+  pids+=("$publisher")
+  local topics="" matched=""
+  for _ in $(seq 200); do
+    topics=$(sed -n 's/^mvip-record: recording \([0-9]*\) topics.*/\1/p' "$log.stdout")
+    matched=$(sed -n 's/^matched writers //p' "$log.stderr" | tail -1)
+    [ -n "$topics" ] && [ "$matched" = "$topics" ] && break
+    sleep 0.1
+  done
+  [ -n "$topics" ] && [ "$matched" = "$topics" ] || fail "the recorder matched ${matched:-no} writers of ${topics:-?} topics"
+  echo go >&3
+  exec 3>&-
+  wait "$publisher"
+}
+
 replay_between() {  # publisher/replay stack, recorder stack
   local a=$work/a.mvip b=$work/b.mvip
   start_recorder "$2" "$a"
-  timeout 30 "$synth" --dds "$1" --domain $domain --period-ms 5 || fail "synthetic publisher"
+  publish_when_recorder_matched "$a" "$synth" --dds "$1" --domain $domain --period-ms 5 || fail "synthetic publisher"
   stop_recorder "$a"
   expect_samples "$a" 176
   start_recorder "$2" "$b"
-  timeout 30 "$replay" "$a" --dds "$1" --domain $domain --rate 1 --wait-readers 8 || fail "replay"
+  publish_when_recorder_matched "$b" "$replay" "$a" --dds "$1" --domain $domain --rate 1 --wait-readers 8 || fail "replay"
   stop_recorder "$b"
   "$archive" diff "$a" "$b" || fail "archives differ"
 }

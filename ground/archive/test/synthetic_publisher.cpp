@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
   double wait_s = 8;
   app.add_option("--period-ms", period_ms, "pause between two samples")->capture_default_str();
   app.add_option("--wait-s", wait_s, "bound on waiting for the recorder to match")->capture_default_str();
+  bool paused = false;
+  app.add_flag("--start-paused", paused, "once matched, start on a line from standard input");
   std::string archive_path, topic_list;
   std::int64_t count = 100'000;
   double spacing_us = 20;
@@ -105,7 +107,11 @@ int main(int argc, char** argv) {
     }
     // A writer matches a reader a moment before the reader matches it back
     // (docs/interop.md); volatile samples sent in between would be lost.
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    if (paused) {
+      archive::wait_for_start_line("mvip-archive-synth");
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
     int sent = 0;
     for (int i = 0; i < interop::kValueSamples; ++i) {
       for (auto& t : topics) {

@@ -9,6 +9,22 @@
 
 using namespace mvip;
 
+namespace {
+// Until shutdown or `until`; with `progress` the matched writers on stderr
+// whenever their number changes: what a publisher started paused waits for.
+void record_until(const archive::Recorder& recorder, std::chrono::steady_clock::time_point until, bool progress) {
+  int matched = -1;
+  while (std::chrono::steady_clock::now() < until) {
+    if (progress && recorder.matched_writers() != matched) {
+      matched = recorder.matched_writers();
+      std::cerr << "matched writers " << matched << std::endl;
+    }
+    const auto step = std::min<std::chrono::nanoseconds>(std::chrono::milliseconds(50), until - std::chrono::steady_clock::now());
+    if (runtime::wait_for_shutdown(step)) return;
+  }
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app("Records MVIP bus topics into an archive (docs/archive.md)", "mvip-record");
   runtime::CommonOptions common;
@@ -19,7 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "archive file to create (must not exist)")->required();
   app.add_option("--topics", topic_list, "comma-separated topics (default: all)");
   app.add_option("--duration", duration_s, "stop after S seconds (default: until SIGINT/SIGTERM)")->check(CLI::NonNegativeNumber);
-  app.add_flag("--progress", progress, "print the committed sample count after every commit");
+  app.add_flag("--progress", progress,
+               "print the committed sample count after every commit, and the matched writers when they change");
   return archive::tool_main(app, argc, argv, [&] {
     const auto topics = archive::select_topics(topic_list);
     runtime::install_shutdown_handlers();
@@ -33,7 +50,8 @@ int main(int argc, char** argv) {
     std::cout << "mvip-record: recording " << topics.size() << " topics on domain " << config.domain_id << " via "
               << bus::to_string(config.stack) << " into " << output << std::endl;
     const auto limit = duration_s > 0 ? std::chrono::duration<double>(duration_s) : std::chrono::hours(24 * 365);
-    runtime::wait_for_shutdown(std::chrono::duration_cast<std::chrono::nanoseconds>(limit));
+    record_until(recorder, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(limit),
+                 progress);
     const auto stats = recorder.stop();
     std::cout << "mvip-record: recorded " << stats.recorded << " samples; dropped " << stats.dropped()
               << " (readers lost " << stats.samples_lost << ", queue overflow " << stats.queue_overflow << ")"

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--to", options.to_s, "stop at S seconds after the first sample");
   app.add_option("--loop", options.loops, "play the selection N times")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--wait-readers", wait_s, "wait at most S seconds for readers to match")->capture_default_str();
+  bool paused = false;
+  app.add_flag("--start-paused", paused, "once matched, start on a line from standard input (not after a guessed pause)");
   return archive::tool_main(app, argc, argv, [&] {
     if (rate != "max") {
       std::size_t used = 0;
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
       if (!topic_list.empty()) options.topics.emplace_back(t.name);
     }
     options.reader_wait = std::chrono::milliseconds(static_cast<long>(wait_s * 1000));
+    if (paused) options.start_gate = [] { archive::wait_for_start_line("mvip-replay"); };
     archive::ArchiveReader reader(path);
     // Sleeps end up to 50 us late by default (timer slack); the schedule wants them on time.
     prctl(PR_SET_TIMERSLACK, 1UL);

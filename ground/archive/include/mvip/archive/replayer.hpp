@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,7 +40,11 @@ struct ReplayOptions {
   std::optional<double> from_s, to_s;  // from the archive's first sample
   int loops = 1;
   std::chrono::milliseconds reader_wait{5000};  // bound on waiting for readers
-  std::chrono::milliseconds settle{300};        // after matching: let readers match back
+  // After the writers matched: the readers' side matches a moment later. With
+  // a gate (--start-paused) whoever sees the readers ready opens it; without,
+  // `settle` is a best guess that a loaded machine can outlast.
+  std::function<void()> start_gate;
+  std::chrono::milliseconds settle{300};
   std::chrono::milliseconds linger{500};        // after the last send: let reliable repairs finish
 };
 

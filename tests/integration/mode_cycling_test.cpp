@@ -5,7 +5,8 @@
 // inside the capture window, also against the stator shaken at the worst case
 // (0.1 g at 3 Hz), where the floater is inertially still and 2.8 mm off centre
 // when LOCK arrives; a LEVITATE there lifts off without touching anything or
-// nearing the stroke limit (on Fast DDS and on Cyclone DDS).
+// nearing the stroke limit, and LEVITATE, ISOLATE and LOCK complete first
+// time on that shake (on Fast DDS and on Cyclone DDS).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,13 +105,14 @@ TEST(ModeCycling, LockAgainstTheWorstCaseShakeReturnsHoldsAndClamps) {
 // and fades that out over 3 s, so it leaves the clamps without touching
 // anything and without nearing the stroke limit (the swing relative to the
 // stator grows smoothly to ~2.99 mm, against the 4 mm guard; an abrupt
-// release went past it within 0.1 s). It cannot settle within 50 um of a
-// stator moving 2.8 mm, so LEVITATE times out into the controlled lock, which
-// clamps. On both stacks: the release is a race between the plant and control
-// hearing the same ModeState.
+// release went past it within 0.1 s). Then it swings with the stator around
+// the centre: settled judges the motion below 0.4 Hz (docs/operations.md,
+// "Settled"), so LEVITATE completes, the operator's ISOLATE is accepted and
+// completes first time, and a LOCK clamps again. On both stacks: the release
+// is a race between the plant and control hearing the same ModeState.
 class ModeCyclingShaken : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(ModeCyclingShaken, LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergencyLock) {
+TEST_P(ModeCyclingShaken, LevitateAndIsolateOnTheWorstCaseShakeCompleteFirstTime) {
   FlightSystemSpec spec;
   spec.default_stack = GetParam();
   spec.domain = spec.default_stack == "fast" ? 50 : 51;
@@ -123,12 +125,13 @@ TEST_P(ModeCyclingShaken, LevitateOnTheWorstCaseShakeLiftsOffWithoutAnEmergencyL
   step(s, msg::Mode::kLocked, 1);
   ASSERT_FALSE(::testing::Test::HasFailure());
 
-  const auto levitate = s.command(msg::Mode::kLevitate, 30s);
-  EXPECT_EQ(levitate.final_stage, msg::AckStage::kFailed) << levitate.reason;
-  EXPECT_NE(levitate.reason.find("lifted off: yes, settled: no"), std::string::npos) << levitate.reason;
-  EXPECT_NE(levitate.reason.find("lift-off following faded: yes"), std::string::npos) << levitate.reason;
-  EXPECT_TRUE(s.probe.wait_for_mode(msg::Mode::kLocked, 20s)) << "the uncommanded LOCKING did not clamp\n"
-                                                               << s.system.logs();
+  step(s, msg::Mode::kLevitate, 2);
+  step(s, msg::Mode::kIsolate, 2);
+  const auto shaken = s.probe.collect_estimates(2000, 60s);
+  ASSERT_GT(max_abs_pose_translation(shaken), 2e-3) << "the floater is not swinging: the test proves nothing";
+  step(s, msg::Mode::kLevitate, 3);  // compensation off on the shake, and on again
+  step(s, msg::Mode::kIsolate, 3);
+  step(s, msg::Mode::kLocked, 3);
   expect_no_fault_events(s);
   EXPECT_EQ(s.system.not_running(), "") << s.system.logs();
 }

@@ -25,6 +25,8 @@ const ModeManagerConfig& validated(const ModeManagerConfig& c) {
   if (!(c.settled.hold_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.hold_s must be >= 0");
   if (!(c.settled.exit_factor >= 1.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_factor must be >= 1");
   if (!(c.settled.exit_persist_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_persist_s must be >= 0");
+  if (!(c.settled.motion_cutoff_hz >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.motion_cutoff_hz must be >= 0");
+  require_positive(c.settled.max_excursion_m, "settled.max_excursion_m");
   if (!(c.lift_off_follow_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: lift_off_follow_s must be >= 0");
   const auto& t = c.timeouts;
   for (auto [v, name] : {std::pair{t.levitate_s, "timeouts.levitate_s"}, {t.isolate_s, "timeouts.isolate_s"},
@@ -130,12 +132,20 @@ void ModeManager::check_deadline(std::uint64_t now_ns, std::vector<msg::CommandA
 std::string ModeManager::goal_progress() const {
   const auto& o = last_obs_;
   std::ostringstream s;
-  s << "lifted off: " << yes_no(o.lifted_off) << ", settled: " << yes_no(settle_.settled())
-    << ", compensation: " << yes_no(o.compensation_active) << ", clamped: " << yes_no(o.clamped)
+  // Terse: CommandAck.reason holds 200 characters, and the slow motion the
+  // settle bands judge is what an operator needs when "settled: no".
+  s.precision(3);
+  s << "lifted off: " << yes_no(o.lifted_off) << ", settled: " << yes_no(settle_.settled());
+  if (o.estimate_valid) {
+    const auto& slow = settle_.slow_motion();
+    s << " (slow " << slow.pose.head<3>().cwiseAbs().maxCoeff() * 1e6 << " um "
+      << slow.pose.tail<3>().cwiseAbs().maxCoeff() * 1e3 << " mrad " << slow.velocity.head<3>().cwiseAbs().maxCoeff() * 1e3
+      << " mm/s " << slow.velocity.tail<3>().cwiseAbs().maxCoeff() * 1e3 << " mrad/s)";
+  }
+  s << ", compensation: " << yes_no(o.compensation_active) << ", clamped: " << yes_no(o.clamped)
     << ", coils off: " << yes_no(o.coils_off) << ", lift-off following faded: " << yes_no(following_faded_);
   if (o.estimate_valid) {
-    s.precision(3);
-    s << ", max |pos| " << o.pose.head<3>().cwiseAbs().maxCoeff() * 1e3 << " mm, max |vel| "
+    s << ", |pos| " << o.pose.head<3>().cwiseAbs().maxCoeff() * 1e3 << " mm, |vel| "
       << o.velocity.head<3>().cwiseAbs().maxCoeff() * 1e3 << " mm/s";
   }
   return s.str();

@@ -4,6 +4,9 @@
 // LEVITATE (an aborted run fails at once), LOCK clamped with coils off.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
@@ -181,4 +184,47 @@ TEST(ModeCommandGoals, StateSeqAdvancesOnEveryChangeOnly) {
   EXPECT_GT(m.state().seq, s0.seq);
   EXPECT_EQ(m.state().coil_health_mask, 0xFE);
   EXPECT_EQ(m.state().stamp_ns, 10u);
+}
+
+namespace {
+// The floater inertially still while the stator shakes at the worst case
+// (0.1 g at 3 Hz): 2.76 mm relative swing. Observed every 10 ms, as health does.
+std::optional<msg::CommandAck> feed_shaken(ModeManager& m, bool compensating, std::uint64_t& t, std::uint64_t span_ns) {
+  const double w = 2.0 * std::numbers::pi * 3.0;
+  std::optional<msg::CommandAck> first;
+  for (const std::uint64_t end = t + span_ns; t < end; t += 10 * kMs) {
+    const double ts = static_cast<double>(t) * 1e-9;
+    auto o = floating(2.76e-3 * std::sin(w * ts));
+    o.velocity(0) = 2.76e-3 * w * std::cos(w * ts);
+    o.compensation_active = compensating;
+    auto acks = m.update(o, t);
+    if (!first && !acks.empty()) first = acks.front();
+  }
+  return first;
+}
+
+ModeManagerConfig with_slow_motion_filter() {
+  ModeManagerConfig c;
+  c.lift_off_follow_s = 0.0;
+  return c;  // motion_cutoff_hz as shipped
+}
+}  // namespace
+
+// The station shakes at the worst case: the floater lifted off in LEVITATE
+// swings with it, centred, and an operator must still be able to isolate.
+TEST(ModeCommandGoals, LevitateThenIsolateCompleteFirstTimeOnTheWorstCaseShake) {
+  ModeManager m(with_slow_motion_filter());
+  std::uint64_t t = 0;
+  feed_shaken(m, false, t, 2000 * kMs);  // lifted off before the command: the filter has the swing
+  m.handle(command(1, Mode::kLevitate), t);
+  const auto levitated = feed_shaken(m, false, t, 10000 * kMs);
+  ASSERT_TRUE(levitated);
+  EXPECT_EQ(levitated->stage, AckStage::kCompleted) << levitated->reason;
+  const auto accepted = m.handle(command(2, Mode::kIsolate), t);
+  ASSERT_EQ(accepted.size(), 2u) << accepted.front().reason;
+  EXPECT_EQ(accepted[1].stage, AckStage::kExecuting);
+  const auto isolated = feed_shaken(m, true, t, 10000 * kMs);
+  ASSERT_TRUE(isolated);
+  EXPECT_EQ(isolated->stage, AckStage::kCompleted) << isolated->reason;
+  EXPECT_EQ(m.mode(), Mode::kIsolate);
 }

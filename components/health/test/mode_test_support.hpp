@@ -11,11 +11,15 @@ namespace mvip::health::test {
 inline constexpr std::uint64_t kMs = 1'000'000;
 
 // The mode rules without the lift-off's wait for control's stator following
-// to fade out (lift_off_follow_test.cpp tests that wait): LEVITATE completes
-// once settled for the hold, as the tests of the other rules assume.
+// to fade out (lift_off_follow_test.cpp tests that wait) and without the
+// slow-motion filter (settle_tracker_test.cpp and the shaken goals of
+// mode_command_goals_test.cpp test it): LEVITATE completes once settled for
+// the hold, and a step in the pose counts at once, as the tests of the other
+// rules assume.
 inline ModeManagerConfig settle_only() {
   ModeManagerConfig c;
   c.lift_off_follow_s = 0.0;
+  c.settled.motion_cutoff_hz = 0.0;
   return c;
 }
 

@@ -1,7 +1,14 @@
 // Settled with hysteresis (docs/operations.md, "Settled"): a hold starts in
 // the entry band, lasts while the floater stays in the exit band (2x), and
-// ends only after 50 ms beyond it; one noisy sample never restarts it.
+// ends only after 50 ms beyond it; one noisy sample never restarts it. The
+// bands apply to the slow motion (below 0.4 Hz): a floater swinging with the
+// worst-case shake around the centre settles, one swinging around an offset,
+// drifting, or swinging near the stroke guard does not.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
 
 #include "mode_test_support.hpp"
 #include "mvip/health/settle_tracker.hpp"
@@ -27,6 +34,29 @@ PlatformObservation moving(double v_mps) {
   return o;
 }
 
+// The hysteresis alone, without the slow-motion filter.
+SettledThresholds instant() {
+  SettledThresholds t;
+  t.motion_cutoff_hz = 0.0;
+  return t;
+}
+
+// Relative motion x = offset + amplitude sin(2 pi f t) along x, fed every 10 ms over [t, t + span).
+bool feed_swing(SettleTracker& s, double offset_m, double amplitude_m, double f_hz, std::uint64_t& t,
+                std::uint64_t span_ns) {
+  const double w = 2.0 * std::numbers::pi * f_hz;
+  for (const std::uint64_t end = t + span_ns; t < end; t += kStep) {
+    const double ts = static_cast<double>(t) * 1e-9;
+    auto o = floating(offset_m + amplitude_m * std::sin(w * ts));
+    o.velocity(0) = amplitude_m * w * std::cos(w * ts);
+    s.observe(o, t);
+  }
+  return s.settled();
+}
+
+constexpr double kShakeM = 2.76e-3;  // 0.1 g at 3 Hz, relative to an inertially still floater
+constexpr double kShakeHz = 3.0;
+
 }  // namespace
 
 TEST(SettleTracker, SettlesAfterTheHoldInsideTheEntryBand) {
@@ -43,7 +73,7 @@ TEST(SettleTracker, TheExitBandAloneDoesNotStartAHold) {
 }
 
 TEST(SettleTracker, OneNoisySampleDoesNotRestartTheHold) {
-  SettleTracker s{SettledThresholds{}};
+  SettleTracker s{instant()};
   std::uint64_t t = 0;
   feed(s, floating(), t, 300 * kMs);
   s.observe(moving(5e-3), t);  // one velocity sample 25x its bound, far outside the exit band
@@ -52,7 +82,7 @@ TEST(SettleTracker, OneNoisySampleDoesNotRestartTheHold) {
 }
 
 TEST(SettleTracker, ANoisySampleAfterSettlingKeepsItSettled) {
-  SettleTracker s{SettledThresholds{}};
+  SettleTracker s{instant()};
   std::uint64_t t = 0;
   ASSERT_TRUE(feed(s, floating(), t, 600 * kMs));
   EXPECT_TRUE(s.observe(moving(5e-3), t));
@@ -67,7 +97,7 @@ TEST(SettleTracker, WanderingInsideTheExitBandKeepsTheHold) {
 }
 
 TEST(SettleTracker, AnExcursionBeyondTheExitBandForThePersistenceEndsTheHold) {
-  SettleTracker s{SettledThresholds{}};
+  SettleTracker s{instant()};
   std::uint64_t t = 0;
   ASSERT_TRUE(feed(s, floating(), t, 600 * kMs));
   EXPECT_TRUE(feed(s, floating(150e-6), t, 50 * kMs)) << "40 ms beyond: not yet persistent";
@@ -94,7 +124,7 @@ TEST(SettleTracker, AClockStepBackRestartsTheHold) {
 }
 
 TEST(SettleTracker, WithoutHysteresisOneSampleRestartsAsBefore) {
-  SettledThresholds strict;
+  SettledThresholds strict = instant();
   strict.exit_factor = 1.0;
   strict.exit_persist_s = 0.0;
   SettleTracker s{strict};
@@ -103,4 +133,84 @@ TEST(SettleTracker, WithoutHysteresisOneSampleRestartsAsBefore) {
   s.observe(floating(60e-6), t);
   t += kStep;
   EXPECT_FALSE(feed(s, floating(), t, 200 * kMs));
+}
+
+TEST(SettleTracker, AnOffsetThatLastsEndsTheHoldOnceTheSlowMotionLeavesTheExitBand) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  ASSERT_TRUE(feed(s, floating(), t, 600 * kMs));
+  // 150 um through three 0.4 Hz stages: ~20 um after 0.5 s, past 100 um after ~1.3 s.
+  EXPECT_TRUE(feed(s, floating(150e-6), t, 500 * kMs)) << "a half-second offset is motion the filter smooths";
+  EXPECT_FALSE(feed(s, floating(150e-6), t, 1500 * kMs)) << "an offset that lasts is not settled";
+}
+
+TEST(SettleTracker, TheWorstCaseShakeAroundTheCentreSettlesAndStaysSettled) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  // The filter starts at the first sample (52 mm/s): it takes ~5 s to shed that.
+  EXPECT_TRUE(feed_swing(s, 0.0, kShakeM, kShakeHz, t, 8000 * kMs));
+  for (int i = 0; i < 500; ++i) {  // 5 s more, settled at every step
+    ASSERT_TRUE(feed_swing(s, 0.0, kShakeM, kShakeHz, t, kStep)) << "unsettled at " << t * 1e-9 << " s";
+  }
+}
+
+TEST(SettleTracker, TheShakeAroundAnOffsetNeverSettles) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  EXPECT_FALSE(feed_swing(s, 0.2e-3, kShakeM, kShakeHz, t, 15000 * kMs));
+}
+
+TEST(SettleTracker, ADriftBelowTheCutoffNeverSettles) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  EXPECT_FALSE(feed_swing(s, 0.0, 0.3e-3, 0.1, t, 20000 * kMs));
+}
+
+TEST(SettleTracker, ASwingNearTheStrokeGuardNeverSettles) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  // 3.8 mm at 3 Hz: beyond the 3.5 mm margin for ~40 ms of each half swing,
+  // shorter than the exit persistence, yet never settled.
+  EXPECT_FALSE(feed_swing(s, 0.0, 3.8e-3, kShakeHz, t, 15000 * kMs));
+}
+
+TEST(SettleTracker, WithoutTheFilterTheShakeNeverSettles) {
+  SettleTracker s{instant()};
+  std::uint64_t t = 0;
+  EXPECT_FALSE(feed_swing(s, 0.0, kShakeM, kShakeHz, t, 15000 * kMs)) << "the test's shake would prove nothing";
+}
+
+TEST(SlowMotionFilter, StartsAtTheFirstSampleNotAtZero) {
+  SlowMotionFilter f(0.4);
+  EXPECT_DOUBLE_EQ(f.filter(floating(1e-3), 0).pose(0), 1e-3) << "an off-centre floater never looks centred";
+  EXPECT_NEAR(f.filter(floating(1e-3), 10 * kMs).pose(0), 1e-3, 1e-12);
+}
+
+TEST(SlowMotionFilter, AttenuatesTheWorstCaseShakeByThreeStages) {
+  SlowMotionFilter f(0.4);
+  const double w = 2.0 * std::numbers::pi * kShakeHz;
+  double peak = 0.0;
+  for (std::uint64_t t = 0; t < 30000 * kMs; t += kStep) {
+    const double x = kShakeM * std::sin(w * static_cast<double>(t) * 1e-9);
+    const double slow = f.filter(floating(x), t).pose(0);
+    if (t > 20000 * kMs) peak = std::max(peak, std::abs(slow));
+  }
+  // |H(3 Hz)| = (1 + (3 / 0.4)^2)^(-3/2) = 1/433: 6.4 um (discrete, 100 Hz: a little more).
+  EXPECT_NEAR(peak, kShakeM / 433.0, 1.5e-6);
+}
+
+TEST(SettleTracker, TheVelocityEstimatesNoiseIsNotJudgedItsSlowPositionIs) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  for (int i = 0; i < 100; ++i, t += kStep) s.observe(moving(i % 2 ? 2e-3 : -2e-3), t);  // +-2 mm/s, 10x the band
+  EXPECT_TRUE(s.settled()) << "a centred, still floater with a noisy velocity estimate";
+}
+
+TEST(SettleTracker, TheLoopsOwnRingingAtItsCrossoverIsSeen) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  // 0.6 Hz passes the 0.4 Hz stages at 1/5.9: a 0.8 mm ringing reads ~136 um,
+  // past the exit band (the price of settling on a shaken stator: a ringing
+  // under ~0.6 mm at the crossover keeps a hold, small against the stroke).
+  EXPECT_FALSE(feed_swing(s, 0.0, 0.8e-3, 0.6, t, 15000 * kMs));
 }

@@ -10,12 +10,21 @@
 namespace mvip::health {
 
 // "Settled at the centre", with hysteresis: a hold starts when every
-// component of pose and velocity is inside its bound (the entry band) and
-// lasts while every component stays inside exit_factor times its bound (the
-// exit band); only leaving the exit band for longer than exit_persist_s ends
-// it, so one noisy sample never restarts the hold. Settled once the hold has
-// lasted hold_s. The bounds are ~100x the closed-loop static noise (< 1 um,
-// paper section 5), yet tight against the +/-5 mm stroke.
+// component of the slow pose and velocity is inside its bound (the entry
+// band) and lasts while every component stays inside exit_factor times its
+// bound (the exit band); only leaving the exit band for longer than
+// exit_persist_s ends it, so one noisy sample never restarts the hold.
+// Settled once the hold has lasted hold_s. The bounds are ~100x the
+// closed-loop static noise (< 1 um, paper section 5), yet tight against the
+// +/-5 mm stroke.
+//
+// "Slow" is below motion_cutoff_hz, under the loops' 0.6 Hz crossover: what
+// the loops control. Faster relative motion is the stator's, which the loops
+// let pass (LEVITATE) or isolate against (ISOLATE); the worst-case shake
+// (2.76 mm, 52 mm/s at 3 Hz) comes through as ~6 um and ~0.12 mm/s. So the
+// floater settles on a shaken stator too, but never while its instantaneous
+// position is beyond max_excursion_m (one sample ends the hold: a margin to
+// the stroke guard, not noise). motion_cutoff_hz 0 turns the filter off.
 struct SettledThresholds {
   double position_m = 50e-6;
   double angle_rad = 0.5e-3;
@@ -24,6 +33,8 @@ struct SettledThresholds {
   double hold_s = 0.5;           // longer than the slowest closed-loop transient's ringing
   double exit_factor = 2.0;      // exit band / entry band
   double exit_persist_s = 0.05;  // outside the exit band this long ends the hold (5 health steps)
+  double motion_cutoff_hz = 0.4;    // three first-order low-passes in series (SlowMotionFilter)
+  double max_excursion_m = 3.5e-3;  // instantaneous |x|, |y|, |z|: 0.5 mm inside the 4 mm guard
 };
 
 // Default goal timeouts (ModeCommand.timeout_s == 0). A command may ask for

@@ -144,9 +144,11 @@ std::string render_failures(const json& list) {
 
 json loop(const LoopArgs& args, const core::PlatformConfig& config) {
   const int axis = axis_index(args.axis);
-  const double inertia = axis < 3 ? config.mass_kg : config.inertia_kgm2(axis - 3, axis - 3);
+  if (!(std::isfinite(args.velocity_cutoff_hz) && args.velocity_cutoff_hz > 0.0))
+    throw UsageError("--velocity-cutoff-hz: must be > 0 Hz");
   const auto& gains = config.control.axes[static_cast<std::size_t>(axis)];
-  const core::LoopAnalysis la(gains, inertia, config.control.loop_rate_hz, config.cable.stiffness(axis));
+  const core::AxisPlant plant = core::flown_axis_plant(config, axis, args.velocity_cutoff_hz);
+  const core::LoopAnalysis la(gains, plant, config.control.loop_rate_hz);
   using core::LoopModel;
   json trans = json::array();
   for (const double f : args.frequencies_hz) {
@@ -154,11 +156,24 @@ json loop(const LoopArgs& args, const core::PlatformConfig& config) {
     const double mag = std::abs(la.transmissibility(f, LoopModel::kDigital));
     trans.push_back({{"f_hz", f}, {"magnitude", mag}, {"db", 20.0 * std::log10(mag)}});
   }
+  const double peak_hz = la.transmissibility_peak_hz(LoopModel::kDigital);
   return {{"axis", args.axis},
-          {"inertia", inertia},
+          {"inertia", plant.inertia},
+          {"plant",
+           {{"cable_stiffness", plant.cable_stiffness},
+            {"cable_damping", plant.cable_damping},
+            {"compensated_stiffness", plant.compensated_stiffness},
+            {"compensated_damping", plant.compensated_damping},
+            {"residual_stiffness", plant.cable_stiffness - plant.compensated_stiffness},
+            {"velocity_cutoff_hz", plant.velocity_cutoff_hz},
+            {"output_delay_samples", plant.output_delay_samples},
+            {"accel_measured", plant.accel_measured}}},
           {"crossover_hz", la.crossover_hz(LoopModel::kDigital)},
           {"phase_margin_deg", la.phase_margin_deg(LoopModel::kDigital)},
           {"closed_loop_cutoff_hz", la.closed_loop_cutoff_hz(LoopModel::kDigital)},
+          {"transmissibility_cutoff_hz", la.transmissibility_cutoff_hz(LoopModel::kDigital)},
+          {"transmissibility_peak_hz", peak_hz},
+          {"transmissibility_peak_db", 20.0 * std::log10(std::abs(la.transmissibility(peak_hz, LoopModel::kDigital)))},
           {"slope_db_per_decade_1_10hz", la.transmissibility_slope_db_per_decade(1.0, 10.0, LoopModel::kDigital)},
           {"slope_db_per_decade_10_100hz", la.transmissibility_slope_db_per_decade(10.0, 100.0, LoopModel::kDigital)},
           {"stable", la.spectral_radius() < 1.0},
@@ -166,11 +181,23 @@ json loop(const LoopArgs& args, const core::PlatformConfig& config) {
 }
 
 std::string render_loop(const json& r) {
-  std::string out = fmt::format("axis {} (inertia {:.4g}), digital loop with ZOH and one-sample delay\n",
+  const json& p = r["plant"];
+  std::string out = fmt::format("axis {} (inertia {:.4g}), digital loop as flown: ZOH plant, u[k] held from t_k",
                                 r["axis"].get<std::string>(), r["inertia"].get<double>());
+  const int delay = p["output_delay_samples"].get<int>();
+  out += delay == 0 ? "\n" : fmt::format(" plus {} sample(s) of output delay\n", delay);
+  out += fmt::format("cable {:.4g} stiffness, {:.4g} damping; compensated {:.4g} on the measured pose, {:.4g} on the "
+                     "velocity estimate ({:.4g} Hz low-pass); residual stiffness {:.4g}\n",
+                     p["cable_stiffness"].get<double>(), p["cable_damping"].get<double>(),
+                     p["compensated_stiffness"].get<double>(), p["compensated_damping"].get<double>(),
+                     p["velocity_cutoff_hz"].get<double>(), p["residual_stiffness"].get<double>());
+  if (!p["accel_measured"].get<bool>()) out += "no accelerometer on this axis: acceleration compensation input 0\n";
   out += fmt::format("crossover            {:8.3f} Hz\n", r["crossover_hz"].get<double>());
   out += fmt::format("phase margin         {:8.1f} deg\n", r["phase_margin_deg"].get<double>());
-  out += fmt::format("closed-loop cut-off  {:8.3f} Hz\n", r["closed_loop_cutoff_hz"].get<double>());
+  out += fmt::format("closed-loop cut-off  {:8.3f} Hz (-3 dB of L/(1+L))\n", r["closed_loop_cutoff_hz"].get<double>());
+  out += fmt::format("isolation cut-off    {:8.3f} Hz (-3 dB of x_f/x_b past its peak of {:.1f} dB at {:.3f} Hz)\n",
+                     r["transmissibility_cutoff_hz"].get<double>(), r["transmissibility_peak_db"].get<double>(),
+                     r["transmissibility_peak_hz"].get<double>());
   out += fmt::format("slope 1-10 Hz        {:8.1f} dB/decade\n", r["slope_db_per_decade_1_10hz"].get<double>());
   out += fmt::format("slope 10-100 Hz      {:8.1f} dB/decade\n", r["slope_db_per_decade_10_100hz"].get<double>());
   out += fmt::format("closed loop stable   {}\n", r["stable"].get<bool>() ? "yes" : "NO");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mvip/core/loop_analysis.hpp"
 #include "mvip/core/platform_config.hpp"
 
 namespace mvip::analyze {
@@ -31,9 +32,13 @@ std::string render_pose(const nlohmann::json& result);
 nlohmann::json failures(const core::PlatformConfig& config);
 std::string render_failures(const nlohmann::json& result);
 
+// The loop as flown (core::flown_axis_plant): the plant's cable compensated
+// by the linearisation from the measured pose and the estimated velocity,
+// no output delay beyond the hold, the accelerometer on translations only.
 struct LoopArgs {
   std::string axis = "x";
   std::vector<double> frequencies_hz{0.1, 0.3, 0.6, 1, 2, 3, 5, 10, 20, 50, 100};
+  double velocity_cutoff_hz = core::kFlownVelocityCutoffHz;  // sensing's, as shipped
 };
 nlohmann::json loop(const LoopArgs& args, const core::PlatformConfig& config);
 std::string render_loop(const nlohmann::json& result);

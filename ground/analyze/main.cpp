@@ -66,8 +66,10 @@ int main(int argc, char** argv) {
 
   LoopArgs loop_args;
   std::string freqs;
-  auto* loop_cmd = app.add_subcommand("loop", "linear loop figures of the configured gains");
+  auto* loop_cmd = app.add_subcommand("loop", "linear figures of the configured loop as flown");
   loop_cmd->add_option("--axis", loop_args.axis, "x, y, z, rx, ry or rz")->capture_default_str();
+  loop_cmd->add_option("--velocity-cutoff-hz", loop_args.velocity_cutoff_hz,
+                       "corner of sensing's velocity estimate (its --velocity-cutoff-hz)")->capture_default_str();
   loop_cmd->add_option("--frequencies", freqs, "Hz list for the transmissibility table");
   add_output_options(loop_cmd, out);
 

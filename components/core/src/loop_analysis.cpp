@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+
+#include "mvip/core/feedback_linearisation.hpp"
 
 namespace mvip::core {
 namespace {
@@ -28,24 +31,69 @@ double wrap_to_negative(double phase_rad) {
   return phase_rad > 0.0 ? phase_rad - kTwoPi : phase_rad;  // (-2pi, 0]
 }
 
+void require_plant(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("LoopAnalysis: AxisPlant.") + what);
+}
+
+bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
+
 }  // namespace
+
+AxisPlant flown_axis_plant(const PlatformConfig& platform, int axis, double velocity_cutoff_hz) {
+  if (axis < 0 || axis >= kDof) throw std::invalid_argument("flown_axis_plant: axis must be 0..5");
+  if (!(std::isfinite(velocity_cutoff_hz) && velocity_cutoff_hz > 0.0))
+    throw std::invalid_argument("flown_axis_plant: velocity_cutoff_hz must be finite and > 0");
+  AxisPlant p;
+  p.inertia = axis < 3 ? platform.mass_kg : platform.inertia_kgm2(axis - 3, axis - 3);
+  // PlantModel::derivative applies platform.cable; the linearisation cancels
+  // what FeedbackLinearisation models, read back from it per unit pose and rate.
+  p.cable_stiffness = platform.cable.stiffness(axis);
+  p.cable_damping = platform.cable.damping(axis);
+  const FeedbackLinearisation linearisation(platform.cable, platform.mass_kg, false, 0.0);
+  const Vec6 unit = Vec6::Unit(axis);
+  p.compensated_stiffness = -linearisation.modelled_passive_wrench(unit, Vec6::Zero())(axis);
+  p.compensated_damping = -linearisation.modelled_passive_wrench(Vec6::Zero(), unit)(axis);
+  p.velocity_cutoff_hz = velocity_cutoff_hz;
+  p.output_delay_samples = 0;        // the plant holds u[k] from t_k (docs/algorithms/control.md)
+  p.accel_measured = axis < 3;       // one triaxial accelerometer: ControlLaw feeds 0 to rotations
+  return p;
+}
 
 LoopAnalysis::LoopAnalysis(const AxisGains& gains, double inertia, double loop_rate_hz,
                            double cable_stiffness)
-    : gains_(gains), law_(discretise(gains, loop_rate_hz)), inertia_(inertia), cable_(cable_stiffness) {
-  if (!(std::isfinite(inertia) && inertia > 0.0))
+    : LoopAnalysis(gains, AxisPlant{inertia, cable_stiffness, 0.0, 0.0, 0.0, 0.0, 1, true}, loop_rate_hz) {}
+
+LoopAnalysis::LoopAnalysis(const AxisGains& gains, const AxisPlant& plant, double loop_rate_hz)
+    : gains_(gains), law_(discretise(gains, loop_rate_hz)), plant_(plant) {
+  if (!(std::isfinite(plant.inertia) && plant.inertia > 0.0))
     throw std::invalid_argument("LoopAnalysis: inertia must be finite and > 0");
-  if (!(std::isfinite(cable_stiffness) && cable_stiffness >= 0.0))
+  if (!finite_nonneg(plant.cable_stiffness))
     throw std::invalid_argument("LoopAnalysis: cable_stiffness must be finite and >= 0");
-  if (gains.ka >= inertia)
+  require_plant(finite_nonneg(plant.cable_damping), "cable_damping must be finite and >= 0");
+  require_plant(finite_nonneg(plant.compensated_stiffness), "compensated_stiffness must be finite and >= 0");
+  require_plant(finite_nonneg(plant.compensated_damping), "compensated_damping must be finite and >= 0");
+  require_plant(plant.compensated_damping == 0.0 ||
+                    (std::isfinite(plant.velocity_cutoff_hz) && plant.velocity_cutoff_hz > 0.0),
+                "velocity_cutoff_hz must be > 0 when compensated_damping > 0");
+  require_plant(plant.output_delay_samples >= 0 && plant.output_delay_samples <= 16,
+                "output_delay_samples must be 0..16");
+  if (gains.ka >= plant.inertia)
     throw std::invalid_argument("LoopAnalysis: AxisGains.ka must be < inertia (eq. 28 inner loop)");
-  Eigen::Matrix2d a;
-  a << 0.0, 1.0, -cable_ / inertia_, 0.0;
-  zoh_discretise(a, Eigen::Vector2d(0.0, 1.0 / inertia_), law_.ts, plant_ad_, plant_bd_);
+  const double m = plant.inertia;
+  plant_a_ << 0.0, 1.0, -plant.cable_stiffness / m, -plant.cable_damping / m;
+  zoh_discretise(plant_a_, Eigen::Vector2d(0.0, 1.0 / m), law_.ts, plant_ad_, plant_bd_);
+  if (plant.velocity_cutoff_hz > 0.0) {
+    const double tau = 1.0 / (kTwoPi * plant.velocity_cutoff_hz);
+    velocity_alpha_ = law_.ts / (tau + law_.ts);
+  }
 }
 
 LoopAnalysis::Complex LoopAnalysis::z_of(double f_hz) const {
   return std::exp(Complex(0.0, kTwoPi * f_hz * law_.ts));
+}
+
+LoopAnalysis::Complex LoopAnalysis::held_delay(double f_hz) const {
+  return std::pow(z_of(f_hz), -plant_.output_delay_samples);
 }
 
 LoopAnalysis::Complex LoopAnalysis::controller(double f_hz, LoopModel model) const {
@@ -70,25 +118,52 @@ LoopAnalysis::Complex LoopAnalysis::band_pass(double f_hz, LoopModel model) cons
   return 2.0 * gains_.wa_xi * wn * s / (s * s + 2.0 * gains_.wa_xi * wn * s + wn * wn);
 }
 
+LoopAnalysis::Complex LoopAnalysis::accel_band_pass(double f_hz, LoopModel model) const {
+  return plant_.accel_measured ? gains_.ka * band_pass(f_hz, model) : Complex(0.0);
+}
+
+LoopAnalysis::Complex LoopAnalysis::velocity_estimate(double f_hz) const {
+  // v[k] = v[k-1] + alpha ((y[k] - y[k-1])/T - v[k-1]), against y' = jw y.
+  const Complex zi = 1.0 / z_of(f_hz), jw(0.0, kTwoPi * f_hz);
+  const Complex per_position = velocity_alpha_ * (1.0 - zi) / law_.ts / (1.0 - (1.0 - velocity_alpha_) * zi);
+  return per_position / jw;
+}
+
+LoopAnalysis::Complex LoopAnalysis::compensation(double f_hz) const {
+  const Complex jw(0.0, kTwoPi * f_hz);
+  const Complex v = plant_.compensated_damping > 0.0 ? velocity_estimate(f_hz) * jw : Complex(0.0);
+  return plant_.compensated_stiffness + plant_.compensated_damping * v;
+}
+
 LoopAnalysis::Complex LoopAnalysis::plant(double f_hz, LoopModel model) const {
   if (model == LoopModel::kDigital)
     return resolvent_gain(Eigen::RowVector2d(1.0, 0.0), plant_ad_, plant_bd_, z_of(f_hz));
   const Complex s(0.0, kTwoPi * f_hz);
-  return 1.0 / (inertia_ * s * s + cable_);
+  return 1.0 / (plant_.inertia * s * s + plant_.cable_damping * s + plant_.cable_stiffness);
 }
 
+// Digital, per unit force u[k] (the loop's output after the linearisation):
+//   position  y = G z^-d u                       (ZOH plant with the whole cable)
+//   accel     a[k] = (u held over [t_k-1, t_k] - k y[k] - c v[k]) / m
+//                  = (z^-1 z^-d - k G z^-d - c G_v z^-d) u / m
+//   u = -C y - K_A W_A a + k_m y + c_m v_est(y).
 LoopAnalysis::Complex LoopAnalysis::open_loop(double f_hz, LoopModel model) const {
-  const Complex c = controller(f_hz, model), w = band_pass(f_hz, model), g = plant(f_hz, model);
+  const Complex c = controller(f_hz, model), w = accel_band_pass(f_hz, model);
+  const double m = plant_.inertia;
   if (model == LoopModel::kDigital) {
-    // Sampled accelerometer: a[k] = (u_applied[k] - k_c y[k]) / m, and
-    // u_applied = z^{-1} u (computation delay).
-    const Complex delay = 1.0 / z_of(f_hz);
-    const Complex accel_per_force = (1.0 - cable_ * g) / inertia_;
-    return delay * c * g / (1.0 + delay * gains_.ka * w * accel_per_force);
+    const Complex z = z_of(f_hz), d = held_delay(f_hz);
+    const Complex g = plant(f_hz, model) * d;
+    const Complex gv = resolvent_gain(Eigen::RowVector2d(0.0, 1.0), plant_ad_, plant_bd_, z) * d;
+    const Complex accel_per_force = (d / z - plant_.cable_stiffness * g - plant_.cable_damping * gv) / m;
+    return c * g / (1.0 + w * accel_per_force - compensation(f_hz) * g);
   }
+  // Continuous: the compensation cancels its share exactly (ideal velocity);
+  // eq. 28 keeps e^{-Ts} on the acceleration path only.
   const Complex s(0.0, kTwoPi * f_hz);
-  const Complex delay = std::exp(-s * law_.ts);  // eq. 28 keeps e^{-Ts} on the accel path only
-  return c / (inertia_ * s * s + cable_ + gains_.ka * w * delay * s * s);
+  const Complex delay = std::exp(-s * law_.ts);
+  const double k = plant_.cable_stiffness - plant_.compensated_stiffness;
+  const double b = plant_.cable_damping - plant_.compensated_damping;
+  return c / (m * s * s + b * s + k + w * delay * s * s);
 }
 
 LoopAnalysis::Complex LoopAnalysis::complementary_sensitivity(double f_hz, LoopModel model) const {
@@ -97,24 +172,36 @@ LoopAnalysis::Complex LoopAnalysis::complementary_sensitivity(double f_hz, LoopM
 }
 
 LoopAnalysis::Complex LoopAnalysis::transmissibility(double f_hz, LoopModel model) const {
-  const Complex c = controller(f_hz, model), w = gains_.ka * band_pass(f_hz, model);
-  const double k = cable_, m = inertia_;
+  const Complex c = controller(f_hz, model), w = accel_band_pass(f_hz, model);
+  const double m = plant_.inertia, k = plant_.cable_stiffness, b = plant_.cable_damping;
+  const Complex jw(0.0, kTwoPi * f_hz);
   if (model == LoopModel::kDigital) {
-    // x_f = G (D u + k x_b), a = (D u - k (x_f - x_b))/m, u = -C (x_f - x_b) - K_A W a,
-    // with the base entering through the cable as if zero-order held.
-    const Complex g = plant(f_hz, model), d = 1.0 / z_of(f_hz);
-    const Complex u = (1.0 - g * k) * (c - w * k / m) / (1.0 + c * g * d + w * d * (1.0 - k * g) / m);
-    return g * d * u + g * k;
+    // Base x_b = e^{jwt}: over one hold it drives the plant through the cable,
+    // (k x_b + b x_b')/m, which adds (jwI - A)^-1 (zI - Ad) g e^{jw t_k} to the
+    // next state (the exact integral). States per unit x_b at the samples:
+    // s = (zI - Ad)^-1 (Bd z^-d u + gamma).
+    const Complex z = z_of(f_hz), d = held_delay(f_hz);
+    const Eigen::Vector2cd g(Complex(0.0), (k + b * jw) / m);
+    const Eigen::Matrix2cd a = plant_a_.cast<Complex>(), ad = plant_ad_.cast<Complex>();
+    const Eigen::Matrix2cd eye = Eigen::Matrix2cd::Identity();
+    const Eigen::Vector2cd gamma = (jw * eye - a).inverse() * ((z * eye - ad) * g);
+    const Eigen::Matrix2cd r = (z * eye - ad).inverse();
+    const Eigen::Vector2cd per_u = r * plant_bd_.cast<Complex>() * d, per_base = r * gamma;
+    // y = x_f - x_b = ay u + by;  v_f - v_b = av u + bv;  a = aa u + ba.
+    const Complex ay = per_u(0), by = per_base(0) - 1.0;
+    const Complex av = per_u(1), bv = per_base(1) - jw;
+    const Complex aa = (d / z - k * ay - b * av) / m, ba = (-k * by - b * bv) / m;
+    const Complex p = compensation(f_hz) - c;  // u = p y - K_A W_A a
+    const Complex u = (p * by - w * ba) / (1.0 - p * ay + w * aa);
+    return ay * u + per_base(0);
   }
   const Complex s(0.0, kTwoPi * f_hz);
   const Complex delay = std::exp(-s * law_.ts);
-  return (c + k) / (c + k + s * s * (m + w * delay));
+  const Complex residual = (k - plant_.compensated_stiffness) + (b - plant_.compensated_damping) * s;
+  return (c + residual) / (c + residual + s * s * (m + w * delay));
 }
 
-double LoopAnalysis::find_crossing(LoopModel model, double level, bool use_t) const {
-  auto gain = [&](double f) {
-    return std::abs(use_t ? complementary_sensitivity(f, model) : open_loop(f, model));
-  };
+double LoopAnalysis::find_crossing(const std::function<double(double)>& gain, double level, const char* what) const {
   const double top = 0.499 / law_.ts;
   const double ratio = std::pow(top / kLowestHz, 1.0 / (kScanPoints - 1));
   double lo = kLowestHz;
@@ -129,11 +216,12 @@ double LoopAnalysis::find_crossing(LoopModel model, double level, bool use_t) co
     }
     lo = hi;
   }
-  throw std::runtime_error(use_t ? "LoopAnalysis: |T| never falls below -3 dB"
-                                 : "LoopAnalysis: |L| never crosses 1");
+  throw std::runtime_error(std::string("LoopAnalysis: ") + what);
 }
 
-double LoopAnalysis::crossover_hz(LoopModel model) const { return find_crossing(model, 1.0, false); }
+double LoopAnalysis::crossover_hz(LoopModel model) const {
+  return find_crossing([&](double f) { return std::abs(open_loop(f, model)); }, 1.0, "|L| never crosses 1");
+}
 
 double LoopAnalysis::phase_margin_deg(LoopModel model) const {
   const double phase = wrap_to_negative(std::arg(open_loop(crossover_hz(model), model)));
@@ -141,7 +229,37 @@ double LoopAnalysis::phase_margin_deg(LoopModel model) const {
 }
 
 double LoopAnalysis::closed_loop_cutoff_hz(LoopModel model) const {
-  return find_crossing(model, 1.0 / std::sqrt(2.0), true);
+  return find_crossing([&](double f) { return std::abs(complementary_sensitivity(f, model)); },
+                       1.0 / std::sqrt(2.0), "|T| never falls below -3 dB");
+}
+
+double LoopAnalysis::transmissibility_peak_hz(LoopModel model) const {
+  // On the scan grid, refined by golden-section search between its neighbours.
+  const double top = 0.499 / law_.ts;
+  const double ratio = std::pow(top / kLowestHz, 1.0 / (kScanPoints - 1));
+  auto mag = [&](double f) { return std::abs(transmissibility(f, model)); };
+  double best_f = kLowestHz, best = mag(kLowestHz);
+  for (double f = kLowestHz * ratio; f <= top; f *= ratio) {
+    if (const double v = mag(f); v > best) best = v, best_f = f;
+  }
+  double lo = std::max(kLowestHz, best_f / ratio), hi = std::min(top, best_f * ratio);
+  constexpr double kGolden = 0.6180339887498949;
+  for (int it = 0; it < 60; ++it) {
+    const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+    if (mag(a) > mag(b)) {
+      hi = b;
+    } else {
+      lo = a;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+double LoopAnalysis::transmissibility_cutoff_hz(LoopModel model) const {
+  const double from = transmissibility_peak_hz(model);
+  return find_crossing(
+      [&](double f) { return f < from ? 1.0 : std::abs(transmissibility(f, model)); },
+      1.0 / std::sqrt(2.0), "|x_f/x_b| never falls below -3 dB");
 }
 
 double LoopAnalysis::transmissibility_slope_db_per_decade(double f1_hz, double f2_hz,
@@ -159,22 +277,33 @@ double LoopAnalysis::transmissibility_slope_db_per_decade(double f1_hz, double f
 }
 
 double LoopAnalysis::spectral_radius() const {
-  // State [x v u_applied i d y_prev w1 w2], one sample of the code in
-  // AxisController::step() closed around the ZOH plant (setpoint and base at 0).
-  using Mat8 = Eigen::Matrix<double, 8, 8>;
-  Mat8 a = Mat8::Zero();
-  const double p = law_.d_pole, kdn = law_.kd_n, ka = law_.ka;
-  a.block<2, 2>(0, 0) = plant_ad_;
-  a.block<2, 1>(0, 2) = plant_bd_;
-  a.row(2) << -law_.kp - kdn, 0, 0, 1, -p, kdn, -ka * law_.wa_c(0), -ka * law_.wa_c(1);
-  a(3, 0) = -law_.ki_ts;
-  a(3, 3) = 1.0;
-  a.row(4) << kdn, 0, 0, 0, p, -kdn, 0, 0;
-  a(5, 0) = 1.0;
-  a.block<2, 2>(6, 6) = law_.wa_ad;
-  a.block<2, 1>(6, 2) = law_.wa_bd / inertia_;            // a = (u_applied - k x)/m
-  a.block<2, 1>(6, 0) = -law_.wa_bd * cable_ / inertia_;
-  return Eigen::EigenSolver<Mat8>(a, false).eigenvalues().cwiseAbs().maxCoeff();
+  // One sample of the code closed around the ZOH plant (setpoint and base at
+  // 0). State: [x v | u[k-1] .. u[k-1-d] | i d[k-1] y[k-1] w1 w2 v_est[k-1]].
+  const int d = plant_.output_delay_samples, line = d + 1, n = 2 + line + 6;
+  const int iu = 2, ii = iu + line, id = ii + 1, iy = id + 1, iw = iy + 1, iv = iw + 2;
+  using Row = Eigen::RowVectorXd;
+  auto unit = [&](int j) { Row r = Row::Zero(n); r(j) = 1.0; return r; };
+  const double m = plant_.inertia, alpha = velocity_alpha_, ts = law_.ts;
+  const Row y = unit(0), dy = y - unit(iy);
+  const Row deriv = law_.d_pole * unit(id) + law_.kd_n * dy;
+  const Row vest = (1.0 - alpha) * unit(iv) + (alpha / ts) * dy;
+  Row u = unit(ii) - law_.kp * y - deriv + plant_.compensated_stiffness * y + plant_.compensated_damping * vest;
+  if (plant_.accel_measured && law_.ka > 0.0)
+    u -= law_.ka * (law_.wa_c(0) * unit(iw) + law_.wa_c(1) * unit(iw + 1));
+  const Row held = d == 0 ? u : unit(iu + d - 1);  // u[k-d]: held over [t_k, t_k+1]
+  const Row accel = (unit(iu + d) - plant_.cable_stiffness * y - plant_.cable_damping * unit(1)) / m;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  a.row(0) = plant_ad_(0, 0) * unit(0) + plant_ad_(0, 1) * unit(1) + plant_bd_(0) * held;
+  a.row(1) = plant_ad_(1, 0) * unit(0) + plant_ad_(1, 1) * unit(1) + plant_bd_(1) * held;
+  a.row(iu) = u;
+  for (int j = 1; j < line; ++j) a.row(iu + j) = unit(iu + j - 1);
+  a.row(ii) = unit(ii) - law_.ki_ts * y;
+  a.row(id) = deriv;
+  a.row(iy) = y;
+  a.row(iw) = law_.wa_ad(0, 0) * unit(iw) + law_.wa_ad(0, 1) * unit(iw + 1) + law_.wa_bd(0) * accel;
+  a.row(iw + 1) = law_.wa_ad(1, 0) * unit(iw) + law_.wa_ad(1, 1) * unit(iw + 1) + law_.wa_bd(1) * accel;
+  if (plant_.compensated_damping > 0.0) a.row(iv) = vest;  // else unused: left at 0, not a mode at 1
+  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 AxisGains tune_axis(const TuningTarget& t, double inertia, double loop_rate_hz) {

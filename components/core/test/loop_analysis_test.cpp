@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <numbers>
+#include <string>
 
 #include "mvip/core/platform_config.hpp"
 #include "mvip/core/platform_controller.hpp"
@@ -39,10 +41,16 @@ TEST(LoopAnalysis, DigitalLoopMatchesContinuousAtLowFrequency) {
 }
 
 TEST(LoopAnalysis, DigitalLoopCarriesTheSamplingDelayAtHighFrequency) {
-  const LoopAnalysis a(default_tuned_control().axes[kX], 8.0, kRate);
-  // ZOH (half a sample) + computation delay (one sample) = 1.5 samples of
-  // lag: 67.5 deg at 250 Hz (1/8 of the loop rate).
-  EXPECT_NEAR(phase_deg(a.open_loop(250.0, kC) / a.open_loop(250.0, kD)), 67.5, 3.0);
+  // Without the sampled accelerometer's inner loop, the digital loop lags the
+  // continuous one by the ZOH's half sample plus the output delay: at 250 Hz
+  // (1/8 of the loop rate) 22.5 deg as flown, 67.5 deg with one sample of
+  // delay (the design model).
+  AxisGains g = default_tuned_control().axes[kX];
+  g.ka = 0.0;
+  const LoopAnalysis design(g, 8.0, kRate);
+  const LoopAnalysis flown(g, AxisPlant{8.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, true}, kRate);
+  EXPECT_NEAR(phase_deg(design.open_loop(250.0, kC) / design.open_loop(250.0, kD)), 67.5, 3.0);
+  EXPECT_NEAR(phase_deg(flown.open_loop(250.0, kC) / flown.open_loop(250.0, kD)), 22.5, 3.0);
 }
 
 TEST(LoopAnalysis, PureGainLoopCrossesWhereTheAnalyticMassSpringDoes) {
@@ -106,6 +114,128 @@ TEST(LoopAnalysis, CableStiffnessIsTransmittedAtLowFrequency) {
   const LoopAnalysis stiff(g, 8.0, kRate, 500.0), free(g, 8.0, kRate);
   EXPECT_GT(std::abs(stiff.transmissibility(5.0, kD)), 2.0 * std::abs(free.transmissibility(5.0, kD)));
   EXPECT_NEAR(std::abs(stiff.plant(0.05, kD)) / std::abs(stiff.plant(0.05, kC)), 1.0, 1e-3);
+}
+
+TEST(LoopAnalysis, CompensatedCableIsNotTransmitted) {
+  const AxisGains g = default_tuned_control().axes[kX];
+  const LoopAnalysis free(g, AxisPlant{8.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, true}, kRate);
+  const LoopAnalysis compensated(g, AxisPlant{8.0, 500.0, 0.0, 500.0, 0.0, 0.0, 0, true}, kRate);
+  const LoopAnalysis spring(g, AxisPlant{8.0, 500.0, 0.0, 0.0, 0.0, 0.0, 0, true}, kRate);
+  for (double f : {0.2, 1.0, 5.0, 20.0}) {
+    const double t = std::abs(free.transmissibility(f, kD));
+    // The compensation, held from t_k, leaves only the spring's change over a hold.
+    EXPECT_NEAR(std::abs(compensated.transmissibility(f, kD)) / t, 1.0, 0.01) << f;
+    EXPECT_GT(std::abs(std::abs(spring.transmissibility(f, kD)) / t - 1.0), 0.05) << f;
+  }
+  EXPECT_NEAR(compensated.closed_loop_cutoff_hz(kD), free.closed_loop_cutoff_hz(kD), 1e-3);
+}
+
+TEST(LoopAnalysis, DampingCompensatedFromTheFilteredVelocityLeaksAboveItsCorner) {
+  // The damper is cancelled on a velocity estimate low-passed at 100 Hz: below
+  // the corner it cancels; towards it the estimate's lag leaves a residual
+  // that couples the base in. A light one partly cancels what the hold leaves
+  // of the spring's compensation; a heavy one dominates and isolation at
+  // 100 Hz is lost.
+  const AxisGains g = default_tuned_control().axes[kX];
+  auto with_damping = [&](double c) {
+    return LoopAnalysis(g, AxisPlant{8.0, 20.0, c, 20.0, c, 100.0, 0, true}, kRate);
+  };
+  const LoopAnalysis none = with_damping(0.0), light = with_damping(0.5), heavy = with_damping(2.0);
+  EXPECT_NEAR(std::abs(heavy.transmissibility(1.0, kD)) / std::abs(none.transmissibility(1.0, kD)), 1.0, 0.01);
+  const double t0 = std::abs(none.transmissibility(100.0, kD)), t1 = std::abs(light.transmissibility(100.0, kD)),
+               t2 = std::abs(heavy.transmissibility(100.0, kD));
+  EXPECT_GT(t2, 2.0 * t0);
+  EXPECT_GT(t2, 2.0 * t1);
+  EXPECT_GT(heavy.transmissibility_slope_db_per_decade(10.0, 100.0, kD),
+            none.transmissibility_slope_db_per_decade(10.0, 100.0, kD) + 5.0);
+  EXPECT_LT(heavy.spectral_radius(), 1.0);
+  // The estimate itself, against sensing's recursion run on a sampled sine:
+  // v += alpha ((y[k] - y[k-1]) / T - v), alpha = T / (tau + T).
+  EXPECT_NEAR(std::abs(heavy.velocity_estimate(0.1)), 1.0, 1e-3);
+  const double ts = 1.0 / kRate, tau = 1.0 / (2.0 * std::numbers::pi * 100.0), alpha = ts / (tau + ts);
+  const double w = 2.0 * std::numbers::pi * 100.0;
+  double v = 0.0, peak = 0.0;
+  for (int k = 1; k < 4000; ++k) {
+    v += alpha * ((std::sin(w * k * ts) - std::sin(w * (k - 1) * ts)) / ts - v);
+    if (k > 2000) peak = std::max(peak, std::abs(v));
+  }
+  EXPECT_NEAR(std::abs(heavy.velocity_estimate(100.0)), peak / w, 0.01);
+}
+
+TEST(LoopAnalysis, OutputDelayCostsPhaseAndEventuallyStability) {
+  AxisGains g = default_tuned_control().axes[kX];
+  AxisPlant p{8.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, true};
+  const double margin0 = LoopAnalysis(g, p, kRate).phase_margin_deg(kD);
+  p.output_delay_samples = 1;
+  const LoopAnalysis one(g, p, kRate);
+  // One sample at the 0.6 Hz crossover: 360 * 0.6 / 2000 = 0.108 deg.
+  EXPECT_NEAR(margin0 - one.phase_margin_deg(kD), 0.108, 0.02);
+  EXPECT_LT(one.spectral_radius(), 1.0);
+  // A PID crossing near 60 Hz with ~40 deg of lead loses it to 16 samples of
+  // delay (16 x 0.5 ms at 60 Hz = 173 deg): unstable.
+  AxisGains fast;
+  fast.kp = 8.0 * std::pow(2.0 * std::numbers::pi * 50.0, 2);
+  fast.kd = fast.kp / (2.0 * std::numbers::pi * 50.0);
+  fast.d_filter_hz = 500.0;
+  fast.ki = fast.kp * 2.0 * std::numbers::pi * 2.0;
+  fast.integrator_limit = 5.0;
+  AxisPlant quick{8.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, true};
+  EXPECT_LT(LoopAnalysis(fast, quick, kRate).spectral_radius(), 1.0);
+  quick.output_delay_samples = 16;
+  EXPECT_GT(LoopAnalysis(fast, quick, kRate).spectral_radius(), 1.0);
+}
+
+TEST(LoopAnalysis, TransmissibilityCutoffIsTheFallPastThePeak) {
+  const LoopAnalysis a(default_tuned_control().axes[kX], AxisPlant{8.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, true}, kRate);
+  const double peak = a.transmissibility_peak_hz(kD), cutoff = a.transmissibility_cutoff_hz(kD);
+  EXPECT_GT(std::abs(a.transmissibility(peak, kD)), std::abs(a.transmissibility(peak * 1.05, kD)));
+  EXPECT_GT(std::abs(a.transmissibility(peak, kD)), std::abs(a.transmissibility(peak / 1.05, kD)));
+  EXPECT_GT(cutoff, peak);
+  EXPECT_NEAR(std::abs(a.transmissibility(cutoff, kD)), 1.0 / std::sqrt(2.0), 1e-6);
+}
+
+TEST(LoopAnalysis, FlownAxisPlantIsTheCableAndItsLinearisation) {
+  PlatformConfig p;
+  p.cable.stiffness << 20, 21, 22, 0.2, 0.3, 0.4;
+  p.cable.damping << 0.5, 0.6, 0.7, 0.01, 0.02, 0.03;
+  for (int i = 0; i < kDof; ++i) {
+    const AxisPlant a = flown_axis_plant(p, i, 100.0);
+    SCOPED_TRACE(i);
+    EXPECT_DOUBLE_EQ(a.inertia, axis_inertia(i));
+    EXPECT_DOUBLE_EQ(a.cable_stiffness, p.cable.stiffness(i));
+    EXPECT_DOUBLE_EQ(a.compensated_stiffness, p.cable.stiffness(i));
+    EXPECT_DOUBLE_EQ(a.cable_damping, p.cable.damping(i));
+    EXPECT_DOUBLE_EQ(a.compensated_damping, p.cable.damping(i));
+    EXPECT_EQ(a.output_delay_samples, 0);
+    EXPECT_EQ(a.accel_measured, i < 3);
+  }
+  EXPECT_THROW(flown_axis_plant(p, 6, 100.0), std::invalid_argument);
+  EXPECT_THROW(flown_axis_plant(p, 0, 0.0), std::invalid_argument);
+}
+
+TEST(LoopAnalysis, RejectsABadAxisPlant) {
+  const AxisGains g = default_tuned_control().axes[kX];
+  auto rejects = [&](AxisPlant p, const char* field) {
+    try {
+      LoopAnalysis(g, p, kRate);
+      ADD_FAILURE() << "accepted a bad " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  const AxisPlant ok{8.0, 20.0, 0.5, 20.0, 0.5, 100.0, 0, true};
+  AxisPlant p = ok;
+  p.cable_damping = -1.0;
+  rejects(p, "cable_damping");
+  p = ok;
+  p.velocity_cutoff_hz = 0.0;
+  rejects(p, "velocity_cutoff_hz");
+  p = ok;
+  p.output_delay_samples = -1;
+  rejects(p, "output_delay_samples");
+  p = ok;
+  p.compensated_stiffness = NAN;
+  rejects(p, "compensated_stiffness");
 }
 
 TEST(LoopAnalysis, RejectsAccelGainNotBelowTheMass) {

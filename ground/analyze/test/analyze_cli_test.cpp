@@ -45,6 +45,8 @@ TEST(AnalyzeCli, FailuresAndPoseAndLoopRun) {
   const auto loop = run("loop --axis y");
   EXPECT_EQ(loop.code, 0) << loop.output;
   EXPECT_NE(loop.output.find("phase margin"), std::string::npos);
+  EXPECT_NE(loop.output.find("as flown"), std::string::npos);
+  EXPECT_NE(loop.output.find("isolation cut-off"), std::string::npos);
 }
 
 TEST(AnalyzeCli, BadInputExitsWithCode2AndSaysWhy) {
@@ -55,6 +57,7 @@ TEST(AnalyzeCli, BadInputExitsWithCode2AndSaysWhy) {
   expect_usage_error("allocate --wrench 0,0,0,0,0,0 --force-constants 1,2", "expected 8");
   expect_usage_error("pose --psd 0,0,0,0,0,0 --psd-arms 0.1,0,0.1", "> 0");
   expect_usage_error("loop --axis q", "valid axes");
+  expect_usage_error("loop --velocity-cutoff-hz -5", "--velocity-cutoff-hz");
   expect_usage_error("fit --grid /nonexistent/grid.csv", "grid.csv");
   expect_usage_error("allocate --wrench 0,0,0,0,0,0 --config /nonexistent.yaml", "nonexistent.yaml");
   expect_usage_error("frobnicate", "frobnicate");

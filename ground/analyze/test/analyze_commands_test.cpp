@@ -1,6 +1,8 @@
 // The numbers mvip-analyze prints, checked against what they must satisfy.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "analyze_commands.hpp"
 #include "mvip/core/actuation_matrix.hpp"
 #include "mvip/core/platform_config_loader.hpp"
@@ -73,6 +75,31 @@ TEST(AnalyzeLoop, ShippedGainsGiveThePapersLoopShape) {
   EXPECT_NEAR(r["crossover_hz"].get<double>(), 0.6, 0.15);
   EXPECT_GE(r["phase_margin_deg"].get<double>(), 30.0);
   EXPECT_LE(r["slope_db_per_decade_1_10hz"].get<double>(), -35.0);
+}
+
+TEST(AnalyzeLoop, ModelsTheCableAsTheLinearisationLeavesIt) {
+  const auto r = loop(LoopArgs{}, shipped());
+  const auto& p = r["plant"];
+  EXPECT_DOUBLE_EQ(p["cable_stiffness"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(p["residual_stiffness"].get<double>(), 0.0);  // compensated, not a spring to the stator
+  EXPECT_EQ(p["output_delay_samples"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(p["velocity_cutoff_hz"].get<double>(), 100.0);
+  // The flown loop's figures (docs/algorithms/control.md): 0.600 Hz, 35 deg, 1.08 Hz.
+  EXPECT_NEAR(r["crossover_hz"].get<double>(), 0.600, 0.002);
+  EXPECT_NEAR(r["phase_margin_deg"].get<double>(), 35.2, 0.2);
+  EXPECT_NEAR(r["transmissibility_cutoff_hz"].get<double>(), 1.078, 0.005);
+  EXPECT_GT(r["transmissibility_cutoff_hz"].get<double>(), r["transmissibility_peak_hz"].get<double>());
+  LoopArgs rx;
+  rx.axis = "rx";
+  EXPECT_FALSE(loop(rx, shipped())["plant"]["accel_measured"].get<bool>());
+}
+
+TEST(AnalyzeLoop, RejectsABadVelocityCutoff) {
+  LoopArgs l;
+  l.velocity_cutoff_hz = 0.0;
+  EXPECT_THROW(loop(l, shipped()), UsageError);
+  l.velocity_cutoff_hz = NAN;
+  EXPECT_THROW(loop(l, shipped()), UsageError);
 }
 
 TEST(AnalyzeLoop, UnknownAxisNamesTheValidOnes) {

@@ -13,9 +13,8 @@ std::vector<TonePoint> model_transmissibility(const core::PlatformConfig& platfo
   detail::require_axis(axis, 6, who);
   const double rate = platform.control.loop_rate_hz;
   for (double f : frequencies_hz) detail::require_below_nyquist(f, rate, who);
-  const double inertia = axis < 3 ? platform.mass_kg : platform.inertia_kgm2(axis - 3, axis - 3);
-  const core::LoopAnalysis loop(platform.control.axes[static_cast<std::size_t>(axis)], inertia, rate,
-                                platform.cable.stiffness(axis));
+  const core::LoopAnalysis loop(platform.control.axes[static_cast<std::size_t>(axis)],
+                                core::flown_axis_plant(platform, axis), rate);
   std::vector<TonePoint> out;
   out.reserve(frequencies_hz.size());
   for (double f : frequencies_hz) {

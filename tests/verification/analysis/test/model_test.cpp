@@ -14,8 +14,8 @@ namespace {
 // says: the campaign's definitions are the design analysis's definitions.
 TEST(Model, BodeSummaryOfTheShippedModelAgreesWithLoopAnalysis) {
   const auto platform = core::load_platform_config(MVIP_DEFAULT_PLATFORM_FILE);
-  const core::LoopAnalysis loop(platform.control.axes[0], platform.mass_kg, platform.control.loop_rate_hz,
-                                platform.cable.stiffness(0));
+  const core::LoopAnalysis loop(platform.control.axes[0], core::flown_axis_plant(platform, 0),
+                                platform.control.loop_rate_hz);
   const auto s = summarise_bode(model_transmissibility(platform, 0, log_grid(0.05, 100.0, 400)));
   std::cout << "shipped x model: cut-off " << s.cutoff_hz << " Hz, peak " << s.peak_db << " dB at " << s.peak_hz
             << " Hz, 0 dB at " << s.unity_crossing_hz << " Hz, slopes " << s.slope_1_10_db_per_dec << " / " << s.slope_10_100_db_per_dec << " dB/dec\n";
@@ -24,8 +24,9 @@ TEST(Model, BodeSummaryOfTheShippedModelAgreesWithLoopAnalysis) {
   std::vector<TonePoint> t;
   for (double f : log_grid(0.05, 100.0, 400)) t.push_back({f, std::abs(loop.complementary_sensitivity(f, core::LoopModel::kDigital)), 0, 1});
   EXPECT_NEAR(summarise_bode(t).cutoff_hz / loop.closed_loop_cutoff_hz(core::LoopModel::kDigital), 1.0, 0.002);
-  // The transmissibility (eq. 28) differs from it by the acceleration feedback and the cable: a little higher here.
-  EXPECT_GT(s.cutoff_hz, summarise_bode(t).cutoff_hz);
+  // The transmissibility (eq. 28) differs from it by the acceleration
+  // feedback, which acts far above the cut-off: the same -3 dB point here.
+  EXPECT_NEAR(s.cutoff_hz, loop.transmissibility_cutoff_hz(core::LoopModel::kDigital), 0.005);
   EXPECT_NEAR(s.slope_1_10_db_per_dec,
               loop.transmissibility_slope_db_per_decade(1.0, 10.0, core::LoopModel::kDigital), 1.0);
   EXPECT_NEAR(s.slope_10_100_db_per_dec,

@@ -3,11 +3,26 @@
 #include <cmath>
 
 #include "figures.hpp"
+#include "mvip/core/loop_analysis.hpp"
+#include "mvip/verification/model.hpp"
 
 namespace mvip::verification {
 namespace {
 
 int axis_index(char axis) { return axis - 'x'; }
+
+// The analysis of the loop as flown (mvip-analyze loop), read on the same
+// tones with the same summary, so the two rows differ only by the loop.
+std::vector<FigureRow> analysis_rows(const ScenarioContext& ctx, char a, const std::vector<TonePoint>& tones) {
+  std::vector<double> f;
+  for (const auto& t : tones) f.push_back(t.frequency_hz);
+  const BodeSummary m = summarise_bode(model_transmissibility(ctx.platform, axis_index(a), f));
+  const std::string ax(1, a);
+  const std::string how = "mvip-analyze loop --axis " + ax + ": the loop as flown, read on the same tones";
+  return {{ax + ": cut-off, analysis", "—", fixed(m.cutoff_hz, 2), "Hz", "—", how},
+          {ax + ": slopes 1-10 / 10-100 Hz, analysis", "—",
+           fixed(m.slope_1_10_db_per_dec, 1) + " / " + fixed(m.slope_10_100_db_per_dec, 1), "dB/dec", "—", how}};
+}
 
 }  // namespace
 
@@ -64,7 +79,9 @@ Section TransmissibilityScenario::section(const ScenarioContext& ctx) {
                         met_if(b.slope_1_10_db_per_dec <= -40.0, b.slope_1_10_db_per_dec), ""});
     sec.rows.push_back({ax + ": slope 10-100 Hz", "-40 (goal)", fixed(b.slope_10_100_db_per_dec, 1), "dB/dec",
                         met_if(b.slope_10_100_db_per_dec <= -40.0, b.slope_10_100_db_per_dec), ""});
+    for (auto& row : analysis_rows(ctx, a, t)) sec.rows.push_back(std::move(row));
     std::vector<BodeSeries> series = {{"tones (stepped sines, lock-in)", t}};
+    series.push_back({"analysis (mvip-analyze loop)", model_transmissibility(ctx.platform, axis_index(a), log_grid(0.1, 100.0, 200))});
     if (sweeps_.count(a)) series.push_back({"log sweep (H1)", sweeps_[a]});
     const std::string png = "transmissibility_" + ax + ".png";
     plot_bode(ctx.figure_dir + "/" + png, "Transmissibility along " + ax, series);

@@ -10,9 +10,10 @@
 
 namespace mvip::verification {
 
-// |x_f / x_b| and its phase for pose axis 0..5 at each frequency, with the
-// platform's gains, inertia (mass for translations) and residual cable
-// stiffness, as `mvip-analyze loop` computes it. coherence_or_snr = 1.
+// |x_f / x_b| and its phase for pose axis 0..5 at each frequency, of the loop
+// as flown on the platform (core::flown_axis_plant: its gains, inertia, cable
+// and the linearisation's compensation of it), as `mvip-analyze loop`
+// computes it. coherence_or_snr = 1.
 // Throws std::invalid_argument for a bad axis or a frequency not in (0, Nyquist).
 std::vector<TonePoint> model_transmissibility(const core::PlatformConfig& platform, int axis,
                                               const std::vector<double>& frequencies_hz,

@@ -11,8 +11,4 @@ file(GLOB MVIP_VERIFICATION_ANALYSIS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOU
 if(MVIP_VERIFICATION_ANALYSIS_TESTS)
   mvip_add_test(NAME mvip_verification_analysis_tests SOURCES ${MVIP_VERIFICATION_ANALYSIS_TESTS}
     LIBS mvip_verification_analysis LABELS unit TIMEOUT 120)
-  if(TARGET mvip_verification_analysis_tests)
-    # The report test reads this checkout's git commit.
-    target_compile_definitions(mvip_verification_analysis_tests PRIVATE MVIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  endif()
 endif()

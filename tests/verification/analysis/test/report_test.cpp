@@ -42,13 +42,23 @@ TEST(Report, FormatsValues) {
   EXPECT_EQ(format_value(INFINITY), "n/a");
 }
 
-TEST(Report, WritesTheFileAndCollectsProvenance) {
+TEST(Report, ADirtyTreeIsSaidInTheProvenanceLine) {
+  const std::string clean = ReportBuilder("t", {"cmd", "2026-12-15T00:00:00Z", "abc1234", "2 cores", ""}).markdown();
+  EXPECT_EQ(clean.find("DIRTY"), std::string::npos);
+  EXPECT_NE(clean.find("at commit abc1234 (2 cores)."), std::string::npos) << clean;
+  const std::string dirty =
+      ReportBuilder("t", {"cmd", "2026-12-15T00:00:00Z", "abc1234", "2 cores", "2 uncommitted changes"}).markdown();
+  EXPECT_NE(dirty.find("at commit abc1234 with a DIRTY tree (2 uncommitted changes)"), std::string::npos) << dirty;
+}
+
+TEST(Report, WritesTheFileAndDescribesTheRun) {
   const auto dir = std::filesystem::temp_directory_path() / "mvip-report-test";
-  const auto p = collect_provenance(MVIP_SOURCE_DIR, "cmd");
+  const auto p = describe_run("cmd", "abc1234");
   EXPECT_EQ(p.command, "cmd");
+  EXPECT_EQ(p.commit, "abc1234");
+  EXPECT_TRUE(p.dirty.empty());
   EXPECT_EQ(p.date_utc.size(), 20U);
-  EXPECT_NE(p.commit, "unknown");  // the source tree is a git checkout
-  EXPECT_EQ(collect_provenance("/nonexistent", "cmd").commit, "unknown");
+  EXPECT_NE(p.machine.find(" cores"), std::string::npos);
   ReportBuilder("t", p).write(dir / "results.md");
   std::ifstream in(dir / "results.md");
   std::string first;

@@ -32,8 +32,10 @@ std::string failures_in(const std::string& log_path) {
 void run_ci_subset(const std::string& stack, const std::string& domain_base) {
   const std::string out = std::string(MVIP_VERIFY_CI_OUT) + "-" + stack;
   mvip::runtime::ChildSpec spec;
+  // --allow-dirty: a developer's tree is rarely committed; this report is
+  // scratch in the build tree and says DIRTY when it is.
   spec.argv = {MVIP_VERIFY_EXE, "--subset", "ci", "--dds", stack, "--out", out, "--work", out + "/work",
-               "--domain-base", domain_base};
+               "--domain-base", domain_base, "--allow-dirty"};
   spec.log_path = out + ".log";
   std::remove(spec.log_path.c_str());  // the child appends; this run's lines only
   mvip::runtime::ChildProcess verify(spec);

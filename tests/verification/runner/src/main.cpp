@@ -3,10 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
+#include "build_stamp.hpp"
 #include "campaign.hpp"
 #include "mvip/core/platform_config_loader.hpp"
 #include "mvip/verification/plots.hpp"
+#include "provenance.hpp"
 #include "results_report.hpp"
 
 namespace {
@@ -14,6 +17,7 @@ namespace {
 struct Options {
   std::string subset = "full", out = "docs", work = "build/verify", dds = "fast", tap_dds = "cyclone", bounds = MVIP_VERIFY_BOUNDS;
   std::uint32_t domain_base = 60;
+  bool allow_dirty = false;
 };
 
 void say(const std::string& line) {
@@ -22,9 +26,26 @@ void say(const std::string& line) {
 }
 
 std::string command_line(int argc, char** argv) {
-  std::string c = "mvip-verify";
-  for (int i = 1; i < argc; ++i) c += std::string(" ") + argv[i];
-  return c;
+  std::vector<std::string> args{"mvip-verify"};
+  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+  return mvip::verification::portable_command(args, MVIP_SOURCE_DIR);
+}
+
+// The provenance line, or nothing if the tree is not the commit's and
+// --allow-dirty was not given (then every reason is printed).
+std::optional<mvip::verification::Provenance> provenance(const Options& o, int argc, char** argv) {
+  using namespace mvip::verification;
+  const TreeState tree = tree_state(MVIP_SOURCE_DIR, report_outputs(o.out, MVIP_SOURCE_DIR));
+  const std::vector<std::string> problems = provenance_problems(tree, build_stamp());
+  std::string dirty;
+  for (const auto& p : problems) dirty += (dirty.empty() ? "" : "; ") + p;
+  if (!problems.empty() && !o.allow_dirty) {
+    std::fprintf(stderr, "mvip-verify: the report would not be reproducible from commit %s:\n", short_commit(tree).c_str());
+    for (const auto& p : problems) std::fprintf(stderr, "  - %s\n", p.c_str());
+    std::fprintf(stderr, "commit (or stash) and rebuild, or pass --allow-dirty to write a report marked DIRTY\n");
+    return std::nullopt;
+  }
+  return describe_run(command_line(argc, argv), short_commit(tree), dirty);
 }
 
 }  // namespace
@@ -43,6 +64,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain-base", o.domain_base, "runs use DDS domains base .. base+19 in turn")
       ->capture_default_str()->check(CLI::Range(0, 213));
   app.add_option("--bounds", o.bounds, "regression bounds (YAML)")->capture_default_str();
+  app.add_flag("--allow-dirty", o.allow_dirty,
+               "run from a tree with uncommitted changes or a binary built at another commit; the report says DIRTY");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,6 +78,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mvip-verify: %s\n", e.what());
     return 2;
   }
+  const auto made_from = provenance(o, argc, argv);
+  if (!made_from) return 2;
   try {
     if (find_gnuplot().empty()) throw std::runtime_error("gnuplot is not on PATH (Debian package gnuplot-nox)");
     const Subset subset = o.subset == "ci" ? Subset::kCi : Subset::kFull;
@@ -65,7 +90,8 @@ int main(int argc, char** argv) {
     const CampaignResult result = campaign.run(scenarios_for(subset), say);
     const BoundVerdict verdict = check_headlines(bounds, result.headlines);
     for (const auto& line : verdict.lines) say(line);
-    const ReportContext ctx{collect_provenance(MVIP_SOURCE_DIR, command_line(argc, argv)), o.subset, o.bounds};
+    const ReportContext ctx{*made_from, o.subset, portable_path(std::filesystem::path(o.bounds).lexically_normal().string(),
+                                                                  MVIP_SOURCE_DIR)};
     results_report(result, verdict, ctx).write(o.out + "/results.md");
     say("wrote " + o.out + "/results.md; campaign " + format_value(result.wall_s) + " s wall; bounds " +
         (verdict.all_pass ? "hold" : "FAIL"));

@@ -22,13 +22,15 @@ struct ResultRow {
   std::string note;
 };
 
-// The line at the top: how the file was made.
+// The line at the top: how the file was made. command holds no machine path
+// (the runner's portable_command); dirty says why the numbers may not be the
+// commit's (empty: made from a clean tree at that commit, by a binary built
+// from it).
 struct Provenance {
-  std::string command, date_utc, commit, machine;
+  std::string command, date_utc, commit, machine, dirty;
 };
-// date (UTC, ISO 8601), `git -C repo rev-parse --short HEAD` (+ "-dirty" if the
-// tree has changes; "unknown" outside git), host name, cores and CPU model.
-Provenance collect_provenance(const std::filesystem::path& repo, const std::string& command);
+// date now (UTC, ISO 8601) and the machine (cores, CPU model; no host name).
+Provenance describe_run(std::string command, std::string commit, std::string dirty = {});
 
 // `significant` digits, no exponent for ordinary magnitudes; "n/a" for NaN/inf.
 std::string format_value(double value, int significant = 3);

@@ -85,13 +85,13 @@ int main(int argc, char** argv) {
     const Subset subset = o.subset == "ci" ? Subset::kCi : Subset::kFull;
     const std::string figures = o.out + "/results";
     std::filesystem::create_directories(figures);
-    Campaign campaign(CampaignOptions{subset, figures, o.work, o.dds, o.domain_base, 20, o.tap_dds},
-                      mvip::core::load_platform_config(MVIP_DEFAULT_PLATFORM_FILE));
+    const auto platform = mvip::core::load_platform_config(MVIP_DEFAULT_PLATFORM_FILE);
+    Campaign campaign(CampaignOptions{subset, figures, o.work, o.dds, o.domain_base, 20, o.tap_dds}, platform);
     const CampaignResult result = campaign.run(scenarios_for(subset), say);
     const BoundVerdict verdict = check_headlines(bounds, result.headlines);
     for (const auto& line : verdict.lines) say(line);
     const ReportContext ctx{*made_from, o.subset, portable_path(std::filesystem::path(o.bounds).lexically_normal().string(),
-                                                                  MVIP_SOURCE_DIR)};
+                                                                  MVIP_SOURCE_DIR), platform};
     results_report(result, verdict, ctx).write(o.out + "/results.md");
     say("wrote " + o.out + "/results.md; campaign " + format_value(result.wall_s) + " s wall; bounds " +
         (verdict.all_pass ? "hold" : "FAIL"));

@@ -1,5 +1,15 @@
 #include "results_report.hpp"
 
+#include <iomanip>
+#include <sstream>
+
+#include "mvip/core/actuation_matrix.hpp"
+#include "mvip/core/actuator_model.hpp"
+#include "mvip/core/coil_geometry.hpp"
+#include "mvip/core/current_allocator.hpp"
+#include "mvip/core/loop_analysis.hpp"
+#include "mvip/core/true_force_field.hpp"
+
 namespace mvip::verification {
 namespace {
 
@@ -26,32 +36,65 @@ std::vector<std::string> run_lines(const CampaignResult& result) {
   return out;
 }
 
-constexpr const char* kDifferences =
-    "Why figures differ from the paper. The paper's numbers are measured on the hardware in a ground test; these "
-    "come from the simulated plant (docs/algorithms/plant.md) with its modelled sensor noise, quantisation, 8 % force "
-    "scale error and 12 % field variation, and from the flight software's own model. The cable is the spring-damper "
-    "of eq. 13 with the same values in plant and model, so the feedback linearisation cancels it up to the loop's "
-    "delay; the plant has no mains interference (the paper's 55 Hz line), no unmodelled cable or actuator dynamics "
-    "and no structural modes, so the high-frequency slope is set by the control law, the 2 kHz loop delay and the "
-    "sensor noise only (the paper attributes its flatter slope above 20 Hz to exactly those unmodelled dynamics); "
-    "where the floater's response at a tone falls to the accelerometer noise (2e-5 g per sample), the lock-in "
-    "magnitude flattens and the fitted 10-100 Hz slope is shallower than the loop's.\n\n"
-    "Cut-off: the loops are tuned as the paper's section 4.3 says (crossover 0.6 Hz; 35 deg of phase margin where "
-    "the paper asks 30), and the paper's own design figure for that tuning is a 1 Hz closed-loop cut-off (Fig. 10b); "
-    "we measure 1.08 Hz (-3 dB), the design analysis gives 1.17 Hz (docs/algorithms/control.md). The paper's 0.8 Hz "
-    "is read off a measured curve without saying how; a lower crossover would lower it, at the price of the step "
-    "response and the stroke used at the worst case.\n\n"
-    "Contouring: the I-PD law of eq. 29 feeds the setpoint through the integral term only, so a moving setpoint is "
-    "followed with a lag and a radius error that grow with its speed: a 6 mm circle in 20 s is tracked to about "
-    "1.2 mm, not the paper's 2 um. The paper does not give its circle's speed or say how its reference entered the "
-    "loop; a reference feed-forward (the reference's acceleration times the inertia, plus the P and D terms on the "
-    "reference) would remove the lag and is the next change to the control law, not made yet.\n\n"
-    "Lock-step runs do not depend on the machine's speed: the plant waits for each frame's currents. The "
-    "ground's commands still arrive on the wall clock, so the platform time at which ISOLATE completes moves by "
-    "a few hundred ms from run to run and the figures by a few per cent (e.g. position noise 0.27-0.30 um); "
-    "real-time runs depend on the machine's load and are reported beside them.";
+std::string percent(double fraction) {
+  std::ostringstream o;
+  o << std::showpos << std::fixed << std::setprecision(1) << 100.0 * fraction << " %";
+  return o.str();
+}
+
+// Every number in it comes from the platform file or the code, none from a past run.
+std::string differences(const core::PlatformConfig& p) {
+  const core::Vec3 e = force_scale_error(p);
+  const int x = core::kX;
+  return "Why figures differ from the paper. The paper's numbers are measured on the hardware in a ground test; these "
+         "come from the simulated plant (docs/algorithms/plant.md) with its modelled sensor noise and quantisation, and "
+         "from the flight software's own model. That model is the calibrated actuator fit, which carries the measured " +
+         format_value(p.truth.force_scale) + " force scale; what it does not know is each coil's spread and the y^4 term "
+         "of the true field, so a commanded force comes out " + percent(e.x()) + " along x, " + percent(e.y()) +
+         " along y and " + percent(e.z()) + " along z at the centre until CALIBRATE's rectification corrects it. The "
+         "cable is the spring-damper of eq. 13 (" + format_value(p.cable.stiffness(x)) + " N/m, " +
+         format_value(p.cable.damping(x)) + " N s/m along x) in the plant and in the feedback linearisation alike: the "
+         "spring is cancelled on the measured pose, the damper on the velocity estimate, whose low-pass (" +
+         format_value(core::kFlownVelocityCutoffHz) + " Hz) leaves a residual that grows towards 100 Hz. The plant "
+         "has no mains interference (the paper's 55 Hz line), no unmodelled cable or actuator dynamics and no "
+         "structural modes, so the high-frequency slope is set by the control law, the sampling (each period's currents, "
+         "computed from that period's samples, are held until the next) and that residual (the paper attributes its "
+         "flatter slope above 20 Hz to exactly such unmodelled dynamics); where the floater's response at a tone falls "
+         "to the accelerometer noise, the lock-in magnitude flattens and the fitted 10-100 Hz slope is shallower than "
+         "the loop's.\n\n"
+         "Cut-off: the loops are tuned as the paper's section 4.3 says (crossover 0.6 Hz; 35 deg of phase margin where "
+         "the paper asks 30), and the paper's own design figure for that tuning is a 1 Hz closed-loop cut-off (Fig. "
+         "10b). The transmissibility table gives the measured cut-off beside the analysis of the loop as flown "
+         "(mvip-analyze loop: the compensated cable, the velocity estimate, the plant's hold), read on the same tones; "
+         "a test holds the two within 0.05 Hz and 1 dB/decade (tests/verification/flown_loop). The paper's 0.8 Hz is "
+         "read off a measured curve without saying how; a lower crossover would lower it, at the price of the step "
+         "response and the stroke used at the worst case.\n\n"
+         "Contouring: the I-PD law of eq. 29 feeds the setpoint through the integral term only, so a moving setpoint is "
+         "followed with a lag and a radius error that grow with its speed (the contour section's figures), far from the "
+         "paper's 2 um. The paper does not give its circle's speed or say how its reference entered the loop; a "
+         "reference feed-forward (the reference's acceleration times the inertia, plus the P and D terms on the "
+         "reference) would remove the lag.\n\n"
+         "Lock-step runs do not depend on the machine's speed: the plant waits for each frame's currents. The "
+         "ground's commands still arrive on the wall clock, so the platform time at which ISOLATE completes moves by "
+         "a few hundred ms from run to run and the figures by a few per cent; real-time runs depend on the machine's "
+         "load and are reported beside them.";
+}
 
 }  // namespace
+
+core::Vec3 force_scale_error(const core::PlatformConfig& p) {
+  const core::CoilGeometry geometry(p.l1_m, p.l2_m);
+  const core::Vec8 q = core::force_constants(p.actuators, geometry.coil_positions_in_yokes(core::Pose{}));
+  const core::CurrentAllocator allocator(core::actuation_matrix(p.l1_m, p.l2_m), p.limits.current_limit_a);
+  const core::TrueForceField truth(p);
+  core::Vec3 error;
+  for (int axis = 0; axis < 3; ++axis) {
+    const core::Vec6 unit = core::Vec6::Unit(axis);  // 1 N: far inside the current limit
+    const auto currents = allocator.allocate(unit, q, core::all_coils_healthy()).currents;
+    error(axis) = truth.wrench(currents, core::Mat3::Identity(), core::Vec3::Zero(), core::Vec3::Zero()).force(axis) - 1.0;
+  }
+  return error;
+}
 
 BoundVerdict check_headlines(const Bounds& bounds, const std::vector<Headline>& headlines) {
   BoundVerdict v;
@@ -91,7 +134,7 @@ ReportBuilder results_report(const CampaignResult& result, const BoundVerdict& v
     for (const auto& png : s.images) r.image(s.title, "results/" + png);
   }
   r.section("Differences from the paper");
-  r.paragraph(kDifferences);
+  r.paragraph(differences(ctx.platform));
   r.section("Runs and wall times");
   r.paragraph("Each run starts the six processes on its own DDS domain (60-79 in turn), commands LEVITATE and "
               "ISOLATE once each and records every frame in-process. The machine is shared, so wall "

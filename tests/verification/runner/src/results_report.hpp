@@ -24,8 +24,14 @@ BoundVerdict check_headlines(const Bounds& bounds, const std::vector<Headline>& 
 struct ReportContext {
   Provenance provenance;
   std::string subset;           // full | ci
-  std::string bounds_file;      // as given
+  std::string bounds_file;      // relative to the repo (portable_path)
+  core::PlatformConfig platform;  // the nominal platform: the plant's and the flight software's parameters
 };
+
+// What the plant's true field makes of a force the flight software commands
+// at the centre, per axis x y z, minus 1 (+0.013 = 1.3 % too strong): the
+// model error CALIBRATE's rectification corrects.
+core::Vec3 force_scale_error(const core::PlatformConfig& platform);
 
 ReportBuilder results_report(const CampaignResult& result, const BoundVerdict& verdict, const ReportContext& ctx);
 

@@ -49,9 +49,10 @@ std::string differences(const core::PlatformConfig& p) {
   return "Why figures differ from the paper. The paper's numbers are measured on the hardware in a ground test; these "
          "come from the simulated plant (docs/algorithms/plant.md) with its modelled sensor noise and quantisation, and "
          "from the flight software's own model. That model is the calibrated actuator fit, which carries the measured " +
-         format_value(p.truth.force_scale) + " force scale; what it does not know is each coil's spread and the y^4 term "
-         "of the true field, so a commanded force comes out " + percent(e.x()) + " along x, " + percent(e.y()) +
-         " along y and " + percent(e.z()) + " along z at the centre until CALIBRATE's rectification corrects it. The "
+         format_value(p.truth.force_scale) + " force scale; what it does not know is each coil's spread, by which a "
+         "commanded force comes out " + percent(e.x()) + " along x, " + percent(e.y()) + " along y and " +
+         percent(e.z()) + " along z at the centre until CALIBRATE's rectification corrects it, and the y^4 term of the "
+         "true field, which grows away from the centre. The "
          "cable is the spring-damper of eq. 13 (" + format_value(p.cable.stiffness(x)) + " N/m, " +
          format_value(p.cable.damping(x)) + " N s/m along x) in the plant and in the feedback linearisation alike: the "
          "spring is cancelled on the measured pose, the damper on the velocity estimate, whose low-pass (" +

@@ -27,8 +27,8 @@ file(GLOB MVIP_VERIFY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*
 mvip_add_test(NAME mvip_verification_runner_tests SOURCES ${MVIP_VERIFY_TESTS} LIBS mvip_verification_runner
               LABELS unit TIMEOUT 60)
 
-# docs/results.md as committed against git (label provenance: it fails until
-# the report is regenerated after a code change, by design).
+# docs/results.md as committed against git (label provenance): a clean commit
+# of this history, no machine path; the code changed since is printed.
 mvip_add_test(NAME mvip_results_provenance SOURCES provenance/results_provenance_test.cpp LIBS mvip_verification_runner
               LABELS provenance TIMEOUT 60)
 

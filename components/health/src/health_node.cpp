@@ -87,6 +87,10 @@ PlatformObservation build_observation(const ObservationInputs& in, const FdirAss
     o.estimate_valid = true;
     o.pose = in.estimate->pose;
     o.velocity = in.estimate->velocity;
+    constexpr std::uint16_t kStatorAccelBits = 0x0E00;  // bits 9-11, as sensing's
+    if ((in.estimate->valid_mask & kStatorAccelBits) == kStatorAccelBits && in.estimate->stator_accel.allFinite()) {
+      o.stator_accel = in.estimate->stator_accel;
+    }
   }
   if (in.estimate) o.platform_s = static_cast<double>(in.estimate->sensor_seq) / in.loop_rate_hz;
   o.clamped = in.plant.clamps_engaged.value_or(is_clamped_mode(in.mode));

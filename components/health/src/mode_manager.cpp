@@ -27,6 +27,8 @@ const ModeManagerConfig& validated(const ModeManagerConfig& c) {
   if (!(c.settled.exit_persist_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.exit_persist_s must be >= 0");
   if (!(c.settled.motion_cutoff_hz >= 0.0)) throw std::invalid_argument("ModeManagerConfig: settled.motion_cutoff_hz must be >= 0");
   require_positive(c.settled.max_excursion_m, "settled.max_excursion_m");
+  require_positive(c.settled.shaken_accel_rms_mps2, "settled.shaken_accel_rms_mps2");
+  require_positive(c.settled.shake_window_s, "settled.shake_window_s");
   if (!(c.lift_off_follow_s >= 0.0)) throw std::invalid_argument("ModeManagerConfig: lift_off_follow_s must be >= 0");
   const auto& t = c.timeouts;
   for (auto [v, name] : {std::pair{t.levitate_s, "timeouts.levitate_s"}, {t.isolate_s, "timeouts.isolate_s"},
@@ -138,7 +140,7 @@ std::string ModeManager::goal_progress() const {
   s << "lifted off: " << yes_no(o.lifted_off) << ", settled: " << yes_no(settle_.settled());
   if (o.estimate_valid) {
     const auto& slow = settle_.slow_motion();
-    s << " (slow " << slow.pose.head<3>().cwiseAbs().maxCoeff() * 1e6 << " um "
+    s << " (" << (settle_.judging_slow_motion() ? "shaken" : "quiet") << " stator; slow " << slow.pose.head<3>().cwiseAbs().maxCoeff() * 1e6 << " um "
       << slow.pose.tail<3>().cwiseAbs().maxCoeff() * 1e3 << " mrad " << slow.velocity.head<3>().cwiseAbs().maxCoeff() * 1e3
       << " mm/s " << slow.velocity.tail<3>().cwiseAbs().maxCoeff() * 1e3 << " mrad/s)";
   }

@@ -43,20 +43,32 @@ PlatformObservation SlowMotionFilter::filter(const PlatformObservation& obs, std
   return slow;
 }
 
+bool StatorShakeDetector::observe(const core::Vec3& accel, std::uint64_t now_ns) {
+  if (!last_ns_ || now_ns < *last_ns_) {
+    mean_square_ = accel.squaredNorm();
+  } else {
+    const double a = 1.0 - std::exp(-seconds_between(*last_ns_, now_ns) / window_s_);
+    mean_square_ += a * (accel.squaredNorm() - mean_square_);
+  }
+  last_ns_ = now_ns;
+  return shaken();
+}
+
 bool SettleTracker::observe(const PlatformObservation& obs, std::uint64_t now_ns) {
   if (since_ns_ && now_ns < *since_ns_) reset();  // a clock step back restarts the hold
-  const auto slow = slow_.filter(obs, now_ns);
-  slow_last_ = slow;
+  slow_last_ = slow_.filter(obs, now_ns);
+  judging_slow_ = shake_.observe(obs.stator_accel, now_ns) && thresholds_.motion_cutoff_hz > 0.0;
+  const PlatformObservation& judged = judging_slow_ ? slow_last_ : obs;
   // Near the stroke guard is never settled, however briefly: a margin, not noise.
   if (obs.pose.head<3>().cwiseAbs().maxCoeff() > thresholds_.max_excursion_m) {
     reset();
     return false;
   }
   if (!since_ns_) {
-    if (!inside_settled_bounds(slow, thresholds_)) return false;
+    if (!inside_settled_bounds(judged, thresholds_)) return false;
     since_ns_ = now_ns;
   }
-  if (inside_settled_bounds(slow, thresholds_, thresholds_.exit_factor)) {
+  if (inside_settled_bounds(judged, thresholds_, thresholds_.exit_factor)) {
     outside_since_ns_.reset();
   } else {
     if (!outside_since_ns_ || now_ns < *outside_since_ns_) outside_since_ns_ = now_ns;

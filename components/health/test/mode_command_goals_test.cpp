@@ -196,6 +196,7 @@ std::optional<msg::CommandAck> feed_shaken(ModeManager& m, bool compensating, st
     const double ts = static_cast<double>(t) * 1e-9;
     auto o = floating(2.76e-3 * std::sin(w * ts));
     o.velocity(0) = 2.76e-3 * w * std::cos(w * ts);
+    o.stator_accel(0) = 2.76e-3 * w * w * std::sin(w * ts);  // what the stator's accelerometers read
     o.compensation_active = compensating;
     auto acks = m.update(o, t);
     if (!first && !acks.empty()) first = acks.front();

@@ -1,9 +1,10 @@
 // Settled with hysteresis (docs/operations.md, "Settled"): a hold starts in
 // the entry band, lasts while the floater stays in the exit band (2x), and
-// ends only after 50 ms beyond it; one noisy sample never restarts it. The
-// bands apply to the slow motion (below 0.4 Hz): a floater swinging with the
-// worst-case shake around the centre settles, one swinging around an offset,
-// drifting, or swinging near the stroke guard does not.
+// ends only after 50 ms beyond it; one noisy sample never restarts it. On a
+// quiet stator the bands apply to the motion as measured; on a shaken one to
+// the slow motion (below 0.4 Hz): a floater swinging with the worst-case shake
+// around the centre settles, one swinging around an offset, drifting, or
+// swinging near the stroke guard does not.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,17 +42,27 @@ SettledThresholds instant() {
   return t;
 }
 
-// Relative motion x = offset + amplitude sin(2 pi f t) along x, fed every 10 ms over [t, t + span).
+enum class Stator { kQuiet, kShaking };
+
+// Relative motion x = offset + amplitude sin(2 pi f t) along x, fed every 10
+// ms over [t, t + span). kShaking: the swing is the stator's under an
+// inertially still floater, and its accelerometers read that shake.
 bool feed_swing(SettleTracker& s, double offset_m, double amplitude_m, double f_hz, std::uint64_t& t,
-                std::uint64_t span_ns) {
+                std::uint64_t span_ns, Stator stator = Stator::kShaking) {
   const double w = 2.0 * std::numbers::pi * f_hz;
   for (const std::uint64_t end = t + span_ns; t < end; t += kStep) {
     const double ts = static_cast<double>(t) * 1e-9;
     auto o = floating(offset_m + amplitude_m * std::sin(w * ts));
     o.velocity(0) = amplitude_m * w * std::cos(w * ts);
+    if (stator == Stator::kShaking) o.stator_accel(0) = amplitude_m * w * w * std::sin(w * ts);
     s.observe(o, t);
   }
   return s.settled();
+}
+
+PlatformObservation on_shaken_stator(PlatformObservation o) {
+  o.stator_accel(0) = 0.01;  // 4x the shake threshold
+  return o;
 }
 
 constexpr double kShakeM = 2.76e-3;  // 0.1 g at 3 Hz, relative to an inertially still floater
@@ -135,13 +146,22 @@ TEST(SettleTracker, WithoutHysteresisOneSampleRestartsAsBefore) {
   EXPECT_FALSE(feed(s, floating(), t, 200 * kMs));
 }
 
-TEST(SettleTracker, AnOffsetThatLastsEndsTheHoldOnceTheSlowMotionLeavesTheExitBand) {
+TEST(SettleTracker, OnAQuietStatorTheMotionIsJudgedAsMeasured) {
   SettleTracker s{SettledThresholds{}};
   std::uint64_t t = 0;
   ASSERT_TRUE(feed(s, floating(), t, 600 * kMs));
+  EXPECT_FALSE(feed(s, floating(150e-6), t, 60 * kMs)) << "50 ms beyond the exit band ends the hold, unfiltered";
+  EXPECT_FALSE(s.judging_slow_motion());
+}
+
+TEST(SettleTracker, OnAShakenStatorAnOffsetThatLastsEndsTheHoldOnceTheSlowMotionLeavesTheExitBand) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  ASSERT_TRUE(feed(s, on_shaken_stator(floating()), t, 600 * kMs));
+  EXPECT_TRUE(s.judging_slow_motion());
   // 150 um through three 0.4 Hz stages: ~20 um after 0.5 s, past 100 um after ~1.3 s.
-  EXPECT_TRUE(feed(s, floating(150e-6), t, 500 * kMs)) << "a half-second offset is motion the filter smooths";
-  EXPECT_FALSE(feed(s, floating(150e-6), t, 1500 * kMs)) << "an offset that lasts is not settled";
+  EXPECT_TRUE(feed(s, on_shaken_stator(floating(150e-6)), t, 500 * kMs)) << "a half-second offset is smoothed";
+  EXPECT_FALSE(feed(s, on_shaken_stator(floating(150e-6)), t, 1500 * kMs)) << "an offset that lasts is not settled";
 }
 
 TEST(SettleTracker, TheWorstCaseShakeAroundTheCentreSettlesAndStaysSettled) {
@@ -199,18 +219,47 @@ TEST(SlowMotionFilter, AttenuatesTheWorstCaseShakeByThreeStages) {
   EXPECT_NEAR(peak, kShakeM / 433.0, 1.5e-6);
 }
 
-TEST(SettleTracker, TheVelocityEstimatesNoiseIsNotJudgedItsSlowPositionIs) {
+TEST(SettleTracker, OnAShakenStatorTheVelocityEstimatesNoiseIsNotJudgedItsSlowPositionIs) {
   SettleTracker s{SettledThresholds{}};
   std::uint64_t t = 0;
-  for (int i = 0; i < 100; ++i, t += kStep) s.observe(moving(i % 2 ? 2e-3 : -2e-3), t);  // +-2 mm/s, 10x the band
-  EXPECT_TRUE(s.settled()) << "a centred, still floater with a noisy velocity estimate";
+  for (int i = 0; i < 100; ++i, t += kStep) s.observe(on_shaken_stator(moving(i % 2 ? 2e-3 : -2e-3)), t);
+  EXPECT_TRUE(s.settled()) << "a centred floater with a noisy (+-2 mm/s) velocity estimate";
 }
 
-TEST(SettleTracker, TheLoopsOwnRingingAtItsCrossoverIsSeen) {
+TEST(SettleTracker, OnAQuietStatorTheLoopsRingingIsSeenInFull) {
+  SettleTracker s{SettledThresholds{}};
+  std::uint64_t t = 0;
+  // 120 um at 0.6 Hz: past the 100 um exit band, as measured (filtered it would read ~20 um).
+  EXPECT_FALSE(feed_swing(s, 0.0, 120e-6, 0.6, t, 15000 * kMs, Stator::kQuiet));
+}
+
+TEST(SettleTracker, OnAShakenStatorTheLoopsRingingAtItsCrossoverIsSeenAttenuated) {
   SettleTracker s{SettledThresholds{}};
   std::uint64_t t = 0;
   // 0.6 Hz passes the 0.4 Hz stages at 1/5.9: a 0.8 mm ringing reads ~136 um,
   // past the exit band (the price of settling on a shaken stator: a ringing
   // under ~0.6 mm at the crossover keeps a hold, small against the stroke).
-  EXPECT_FALSE(feed_swing(s, 0.0, 0.8e-3, 0.6, t, 15000 * kMs));
+  // The accelerometers read a stator shaking with 0.1 g at 3 Hz meanwhile.
+  const double w = 2.0 * std::numbers::pi * 0.6, ws = 2.0 * std::numbers::pi * kShakeHz;
+  for (const std::uint64_t end = 15000 * kMs; t < end; t += kStep) {
+    const double ts = static_cast<double>(t) * 1e-9;
+    auto o = floating(0.8e-3 * std::sin(w * ts));
+    o.stator_accel(0) = kShakeM * ws * ws * std::sin(ws * ts);
+    s.observe(o, t);
+  }
+  EXPECT_TRUE(s.judging_slow_motion());
+  EXPECT_FALSE(s.settled());
+}
+
+TEST(StatorShakeDetector, TheWorstCaseShakesTheMicroVibrationAndTheQuantisationDoNot) {
+  const auto shaken_after = [](double accel_amplitude, double f_hz) {
+    StatorShakeDetector d{SettledThresholds{}.shaken_accel_rms_mps2, SettledThresholds{}.shake_window_s};
+    const double w = 2.0 * std::numbers::pi * f_hz;
+    for (std::uint64_t t = 0; t < 5000 * kMs; t += kStep)
+      d.observe(core::Vec3(accel_amplitude * std::sin(w * static_cast<double>(t) * 1e-9), 0, 0), t);
+    return d.shaken();
+  };
+  EXPECT_TRUE(shaken_after(0.981, 3.0)) << "0.1 g at 3 Hz";
+  EXPECT_FALSE(shaken_after(1.96e-3, 3.0)) << "0.2 mg at 3 Hz, the cycling test's vibration";
+  EXPECT_FALSE(shaken_after(3e-4, 40.0)) << "the accelerometers' quantisation";
 }

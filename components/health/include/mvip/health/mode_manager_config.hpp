@@ -18,13 +18,16 @@ namespace mvip::health {
 // closed-loop static noise (< 1 um, paper section 5), yet tight against the
 // +/-5 mm stroke.
 //
-// "Slow" is below motion_cutoff_hz, under the loops' 0.6 Hz crossover: what
-// the loops control. Faster relative motion is the stator's, which the loops
-// let pass (LEVITATE) or isolate against (ISOLATE); the worst-case shake
-// (2.76 mm, 52 mm/s at 3 Hz) comes through as ~6 um and ~0.12 mm/s. So the
-// floater settles on a shaken stator too, but never while its instantaneous
-// position is beyond max_excursion_m (one sample ends the hold: a margin to
-// the stroke guard, not noise). motion_cutoff_hz 0 turns the filter off.
+// On a quiet stator the bands apply to the pose and velocity as measured, so
+// a ringing of the loops is seen in full. When the stator shakes (its
+// accelerometers' rms over shake_window_s above shaken_accel_rms_mps2) the
+// relative motion is mostly the stator's, and the bands apply to the slow
+// motion, below motion_cutoff_hz (under the loops' 0.6 Hz crossover): what
+// the loops control. Faster motion the loops let pass (LEVITATE) or isolate
+// against (ISOLATE); the worst-case shake (2.76 mm, 52 mm/s at 3 Hz) comes
+// through as ~6 um and ~0.12 mm/s. Either way the hold ends at once with an
+// instantaneous position beyond max_excursion_m (a margin to the stroke
+// guard, not noise). motion_cutoff_hz 0 never uses the filter.
 struct SettledThresholds {
   double position_m = 50e-6;
   double angle_rad = 0.5e-3;
@@ -34,6 +37,11 @@ struct SettledThresholds {
   double exit_factor = 2.0;      // exit band / entry band
   double exit_persist_s = 0.05;  // outside the exit band this long ends the hold (5 health steps)
   double motion_cutoff_hz = 0.4;    // three first-order low-passes in series (SlowMotionFilter)
+  // 2.5 mm/s^2 rms (0.36 mg amplitude): where, at 3 Hz, an inertially still
+  // floater's relative velocity reaches the 0.2 mm/s entry band. At rest the
+  // accelerometers read ~0.3 mm/s^2 (quantisation).
+  double shaken_accel_rms_mps2 = 2.5e-3;
+  double shake_window_s = 1.0;      // time constant of that rms
   double max_excursion_m = 3.5e-3;  // instantaneous |x|, |y|, |z|: 0.5 mm inside the 4 mm guard
 };
 

@@ -17,6 +17,9 @@ struct PlatformObservation {
   bool estimate_valid = false;
   core::Vec6 pose = core::Vec6::Zero();
   core::Vec6 velocity = core::Vec6::Zero();
+  // The stator's accelerometers (m/s^2), zero unless the estimate and all
+  // three are valid: whether the stator shakes (SettleTracker).
+  core::Vec3 stator_accel = core::Vec3::Zero();
   // The platform's own clock: the estimate's sensor frame count times the
   // frame period (s); < 0 when unknown. Control times the lift-off's stator
   // following in frames, so the mode manager times its wait for it so too:

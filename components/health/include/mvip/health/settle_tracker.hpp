@@ -38,24 +38,44 @@ class SlowMotionFilter {
   std::array<core::Vec6, kStages> pose_{};
 };
 
+// Whether the stator shakes: the rms of its acceleration (all three axes)
+// over an exponential window, against a threshold.
+class StatorShakeDetector {
+ public:
+  StatorShakeDetector(double threshold_rms_mps2, double window_s) : threshold_(threshold_rms_mps2), window_s_(window_s) {}
+  bool observe(const core::Vec3& accel, std::uint64_t now_ns);
+  bool shaken() const { return mean_square_ > threshold_ * threshold_; }
+
+ private:
+  double threshold_, window_s_;
+  double mean_square_ = 0.0;
+  std::optional<std::uint64_t> last_ns_;
+};
+
 class SettleTracker {
  public:
   explicit SettleTracker(SettledThresholds thresholds)
-      : thresholds_(thresholds), slow_(thresholds.motion_cutoff_hz) {}
+      : thresholds_(thresholds),
+        slow_(thresholds.motion_cutoff_hz),
+        shake_(thresholds.shaken_accel_rms_mps2, thresholds.shake_window_s) {}
 
   // Feeds one observation; returns settled() after it.
   bool observe(const PlatformObservation& obs, std::uint64_t now_ns);
   // Inside the bounds continuously for at least hold_s up to the last observation.
   bool settled() const { return settled_; }
-  // The slow pose and velocity the bands were last applied to (goal reports).
+  // The slow pose and velocity of the last observation, and whether the bands
+  // were applied to it (a shaken stator) or to the motion as measured.
   const PlatformObservation& slow_motion() const { return slow_last_; }
+  bool judging_slow_motion() const { return judging_slow_; }
   // Restarts the hold (a new mode's goal is judged afresh); the filter runs on.
   void reset() { since_ns_.reset(); outside_since_ns_.reset(); settled_ = false; }
 
  private:
   SettledThresholds thresholds_;
   SlowMotionFilter slow_;
+  StatorShakeDetector shake_;
   PlatformObservation slow_last_;
+  bool judging_slow_ = false;
   std::optional<std::uint64_t> since_ns_;          // start of the current hold (entered the entry band)
   std::optional<std::uint64_t> outside_since_ns_;  // first instant of the current excursion past the exit band
   bool settled_ = false;

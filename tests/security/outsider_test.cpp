@@ -138,13 +138,24 @@ TEST_P(Flood, LeavesTheModeAndTheConsolesCommandingIntact) {
   ASSERT_TRUE(s.completes(msg::Mode::kIsolate));
   ASSERT_TRUE(isolate.has_value());
   ground::Inbox<msg::CommandAck> acks(s.probe.participant(), bus::topics::kCommandAck);
-  const auto before = s.probe.mode_state().value();
 
   auto flooder_config = secured_config(s.system.security_dir(), "console", bus::parse_stack(c.console_stack), c.domain);
   flooder_config.partitions.clear();
   auto flooder = bus::create_participant(flooder_config);
   auto writer = flooder->create_writer(bus::topics::kModeCommand);
   ASSERT_TRUE(writer->wait_for_readers(1, 10s));
+  // The writer sees health's reader a moment before that reader matches the
+  // writer, and what is written in between is lost (docs/interop.md): a
+  // command counted by health proves the path before the counters are read.
+  // The replayed ISOLATE serves, a duplicate health drops.
+  const auto heard = [&] { return s.probe.mode_state().value().commands_received; };
+  const auto unmatched = heard();
+  for (auto until = std::chrono::steady_clock::now() + 10s; heard() == unmatched && std::chrono::steady_clock::now() < until;) {
+    writer->write(*isolate);
+    std::this_thread::sleep_for(200ms);
+  }
+  ASSERT_GT(heard(), unmatched) << "health never counted a command of the flooder";
+  const auto before = settled_counters(s.probe, 20s);  // no hello still on its way
   const auto sent = security_test::flood(*writer, kFloodCommands, &*isolate);
   const std::uint64_t flood_end_ns = runtime::monotonic_ns();
   std::printf("  flood: %llu written, %llu refused by the writer, %.1f s\n",

@@ -9,4 +9,5 @@ set datafile missing 'NaN'
 set logscale x
 set format x '%g'
 plot 'docs/results/transmissibility_z.dat' index 0 using 1:2 with points pt 7 ps 0.8 title 'tones (stepped sines, lock-in)', \
-     'docs/results/transmissibility_z.dat' index 1 using 1:2 with lines lw 1.5 title 'log sweep (H1)'
+     'docs/results/transmissibility_z.dat' index 1 using 1:2 with lines lw 1.5 title 'analysis (mvip-analyze loop)', \
+     'docs/results/transmissibility_z.dat' index 2 using 1:2 with lines lw 1.5 title 'log sweep (H1)'

@@ -45,10 +45,12 @@ PlatformObservation SlowMotionFilter::filter(const PlatformObservation& obs, std
 
 bool StatorShakeDetector::observe(const core::Vec3& accel, std::uint64_t now_ns) {
   if (!last_ns_ || now_ns < *last_ns_) {
-    mean_square_ = accel.squaredNorm();
+    mean_ = accel;
+    mean_square_ = 0.0;
   } else {
-    const double a = 1.0 - std::exp(-seconds_between(*last_ns_, now_ns) / window_s_);
-    mean_square_ += a * (accel.squaredNorm() - mean_square_);
+    const double dt = seconds_between(*last_ns_, now_ns);
+    mean_ += (1.0 - std::exp(-dt / (kMeanWindows * window_s_))) * (accel - mean_);
+    mean_square_ += (1.0 - std::exp(-dt / window_s_)) * ((accel - mean_).squaredNorm() - mean_square_);
   }
   last_ns_ = now_ns;
   return shaken();

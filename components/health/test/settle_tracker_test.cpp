@@ -60,9 +60,16 @@ bool feed_swing(SettleTracker& s, double offset_m, double amplitude_m, double f_
   return s.settled();
 }
 
-PlatformObservation on_shaken_stator(PlatformObservation o) {
-  o.stator_accel(0) = 0.01;  // 4x the shake threshold
+// `o` at time t on a stator shaking at 50 Hz, +-10 mm/s^2 (4x the threshold).
+PlatformObservation on_shaken_stator(PlatformObservation o, std::uint64_t t) {
+  o.stator_accel(0) = (t / kStep) % 2 ? 0.01 : -0.01;
   return o;
+}
+
+// Feeds `o` on a shaking stator every 10 ms over [t, t + span); returns settled() after the last.
+bool feed_shaken(SettleTracker& s, const PlatformObservation& o, std::uint64_t& t, std::uint64_t span_ns) {
+  for (const std::uint64_t end = t + span_ns; t < end; t += kStep) s.observe(on_shaken_stator(o, t), t);
+  return s.settled();
 }
 
 constexpr double kShakeM = 2.76e-3;  // 0.1 g at 3 Hz, relative to an inertially still floater
@@ -157,11 +164,11 @@ TEST(SettleTracker, OnAQuietStatorTheMotionIsJudgedAsMeasured) {
 TEST(SettleTracker, OnAShakenStatorAnOffsetThatLastsEndsTheHoldOnceTheSlowMotionLeavesTheExitBand) {
   SettleTracker s{SettledThresholds{}};
   std::uint64_t t = 0;
-  ASSERT_TRUE(feed(s, on_shaken_stator(floating()), t, 600 * kMs));
+  ASSERT_TRUE(feed_shaken(s, floating(), t, 600 * kMs));
   EXPECT_TRUE(s.judging_slow_motion());
   // 150 um through three 0.4 Hz stages: ~20 um after 0.5 s, past 100 um after ~1.3 s.
-  EXPECT_TRUE(feed(s, on_shaken_stator(floating(150e-6)), t, 500 * kMs)) << "a half-second offset is smoothed";
-  EXPECT_FALSE(feed(s, on_shaken_stator(floating(150e-6)), t, 1500 * kMs)) << "an offset that lasts is not settled";
+  EXPECT_TRUE(feed_shaken(s, floating(150e-6), t, 500 * kMs)) << "a half-second offset is smoothed";
+  EXPECT_FALSE(feed_shaken(s, floating(150e-6), t, 1500 * kMs)) << "an offset that lasts is not settled";
 }
 
 TEST(SettleTracker, TheWorstCaseShakeAroundTheCentreSettlesAndStaysSettled) {
@@ -222,7 +229,7 @@ TEST(SlowMotionFilter, AttenuatesTheWorstCaseShakeByThreeStages) {
 TEST(SettleTracker, OnAShakenStatorTheVelocityEstimatesNoiseIsNotJudgedItsSlowPositionIs) {
   SettleTracker s{SettledThresholds{}};
   std::uint64_t t = 0;
-  for (int i = 0; i < 100; ++i, t += kStep) s.observe(on_shaken_stator(moving(i % 2 ? 2e-3 : -2e-3)), t);
+  for (int i = 0; i < 100; ++i, t += kStep) s.observe(on_shaken_stator(moving(i % 2 ? 2e-3 : -2e-3), t), t);
   EXPECT_TRUE(s.settled()) << "a centred floater with a noisy (+-2 mm/s) velocity estimate";
 }
 
@@ -262,4 +269,14 @@ TEST(StatorShakeDetector, TheWorstCaseShakesTheMicroVibrationAndTheQuantisationD
   EXPECT_TRUE(shaken_after(0.981, 3.0)) << "0.1 g at 3 Hz";
   EXPECT_FALSE(shaken_after(1.96e-3, 3.0)) << "0.2 mg at 3 Hz, the cycling test's vibration";
   EXPECT_FALSE(shaken_after(3e-4, 40.0)) << "the accelerometers' quantisation";
+}
+
+TEST(StatorShakeDetector, AConstantAccelerationIsNotAShake) {
+  StatorShakeDetector d{SettledThresholds{}.shaken_accel_rms_mps2, SettledThresholds{}.shake_window_s};
+  for (std::uint64_t t = 0; t < 5000 * kMs; t += kStep) d.observe(core::Vec3(0, 0, 9.81), t);  // a ground test
+  EXPECT_FALSE(d.shaken());
+  const double w = 2.0 * std::numbers::pi * 3.0;
+  for (std::uint64_t t = 5000 * kMs; t < 8000 * kMs; t += kStep)
+    d.observe(core::Vec3(0.981 * std::sin(w * static_cast<double>(t) * 1e-9), 0, 9.81), t);
+  EXPECT_TRUE(d.shaken()) << "the worst case on top of 1 g";
 }

@@ -39,7 +39,9 @@ class SlowMotionFilter {
 };
 
 // Whether the stator shakes: the rms of its acceleration (all three axes)
-// over an exponential window, against a threshold.
+// about its mean, over an exponential window, against a threshold. The mean
+// (over five windows) takes out what does not shake: 1 g on a ground test,
+// a bias of the accelerometers.
 class StatorShakeDetector {
  public:
   StatorShakeDetector(double threshold_rms_mps2, double window_s) : threshold_(threshold_rms_mps2), window_s_(window_s) {}
@@ -47,7 +49,9 @@ class StatorShakeDetector {
   bool shaken() const { return mean_square_ > threshold_ * threshold_; }
 
  private:
+  static constexpr double kMeanWindows = 5.0;
   double threshold_, window_s_;
+  core::Vec3 mean_ = core::Vec3::Zero();
   double mean_square_ = 0.0;
   std::optional<std::uint64_t> last_ns_;
 };

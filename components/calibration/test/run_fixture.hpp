@@ -73,7 +73,7 @@ class SyntheticLoop {
     e.pose = q_;
     e.velocity = v_;
     e.floater_accel = proper_.head<3>() + noise_;
-    e.valid_mask = 0x0FFF;
+    e.valid_mask = msg::kAllChannelBits;
     return e;
   }
 

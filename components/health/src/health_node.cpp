@@ -73,8 +73,7 @@ void CalibrationRunTracker::on_result(const msg::CalibrationResult& result) {
 namespace {
 
 bool valid_estimate(const msg::StateEstimate& e) {
-  constexpr std::uint16_t kPsdBits = 0x003F;  // as sensing's StateEstimate.valid_mask
-  return (e.valid_mask & kPsdBits) == kPsdBits && e.pose.allFinite() && e.velocity.allFinite();
+  return (e.valid_mask & msg::kPsdBits) == msg::kPsdBits && e.pose.allFinite() && e.velocity.allFinite();
 }
 
 bool is_clamped_mode(Mode m) { return m == Mode::kLocked || m == Mode::kEmergencyLocked; }
@@ -87,8 +86,8 @@ PlatformObservation build_observation(const ObservationInputs& in, const FdirAss
     o.estimate_valid = true;
     o.pose = in.estimate->pose;
     o.velocity = in.estimate->velocity;
-    constexpr std::uint16_t kStatorAccelBits = 0x0E00;  // bits 9-11, as sensing's
-    if ((in.estimate->valid_mask & kStatorAccelBits) == kStatorAccelBits && in.estimate->stator_accel.allFinite()) {
+    const std::uint16_t accel = in.estimate->valid_mask & msg::kStatorAccelBits;
+    if (accel == msg::kStatorAccelBits && in.estimate->stator_accel.allFinite()) {
       o.stator_accel = in.estimate->stator_accel;
     }
   }

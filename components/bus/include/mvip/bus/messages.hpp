@@ -87,6 +87,13 @@ struct LoopStatistics {  // common.idl
   F(last_second_cycles) F(last_second_misses) F(last_second_p50_us) F(last_second_p99_us)       \
   F(last_second_p999_us) F(last_second_max_us) F(loop_thread_cpu_percent)
 
+// Channel bits of SensorFrame::valid_mask and StateEstimate::valid_mask
+// (sensor_frame.idl): sensing sets them, health and calibration read them.
+inline constexpr std::uint16_t kPsdBits = 0x003F;           // bits 0-5, eq. 8 order
+inline constexpr std::uint16_t kFloaterAccelBits = 0x01C0;  // bits 6-8, x y z
+inline constexpr std::uint16_t kStatorAccelBits = 0x0E00;   // bits 9-11, x y z
+inline constexpr std::uint16_t kAllChannelBits = 0x0FFF;
+
 struct SensorFrame {  // sensor_frame.idl
   std::uint64_t seq = 0;
   std::uint64_t stamp_ns = 0;

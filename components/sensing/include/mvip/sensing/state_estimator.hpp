@@ -26,10 +26,10 @@
 namespace mvip::sensing {
 
 // Channel bits of SensorFrame::valid_mask and StateEstimate::valid_mask.
-inline constexpr std::uint16_t kPsdBits = 0x003F;           // bits 0-5, eq. 8 order
-inline constexpr std::uint16_t kFloaterAccelBits = 0x01C0;  // bits 6-8, x y z
-inline constexpr std::uint16_t kStatorAccelBits = 0x0E00;   // bits 9-11, x y z
-inline constexpr std::uint16_t kAllChannelBits = 0x0FFF;
+using msg::kAllChannelBits;
+using msg::kFloaterAccelBits;
+using msg::kPsdBits;
+using msg::kStatorAccelBits;
 
 struct StateEstimatorConfig {
   double velocity_cutoff_hz = 100.0;  // pole of the velocity low-pass

@@ -108,7 +108,8 @@ std::optional<std::string> ModeManager::precondition_refusal(Mode requested) con
   if (requested == Mode::kIsolate && !settle_.settled()) {
     std::ostringstream why;
     const auto& t = config_.settled;
-    why << "floater not settled at the centre (needs slow |pos| <= " << t.position_m * 1e6 << " um, |angle| <= "
+    why << "floater not settled at the centre (needs " << (settle_.judging_slow_motion() ? "slow " : "") << "|pos| <= "
+        << t.position_m * 1e6 << " um, |angle| <= "
         << t.angle_rad * 1e3 << " mrad, |vel| <= " << t.velocity_mps * 1e3 << " mm/s, |rate| <= "
         << t.rate_radps * 1e3 << " mrad/s for " << t.hold_s << " s)";
     return why.str();

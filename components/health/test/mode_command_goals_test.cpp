@@ -4,9 +4,6 @@
 // LEVITATE (an aborted run fails at once), LOCK clamped with coils off.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
-
 #include "mode_test_support.hpp"
 #include "mvip/health/mode_manager.hpp"
 
@@ -190,13 +187,9 @@ namespace {
 // The floater inertially still while the stator shakes at the worst case
 // (0.1 g at 3 Hz): 2.76 mm relative swing. Observed every 10 ms, as health does.
 std::optional<msg::CommandAck> feed_shaken(ModeManager& m, bool compensating, std::uint64_t& t, std::uint64_t span_ns) {
-  const double w = 2.0 * std::numbers::pi * 3.0;
   std::optional<msg::CommandAck> first;
   for (const std::uint64_t end = t + span_ns; t < end; t += 10 * kMs) {
-    const double ts = static_cast<double>(t) * 1e-9;
-    auto o = floating(2.76e-3 * std::sin(w * ts));
-    o.velocity(0) = 2.76e-3 * w * std::cos(w * ts);
-    o.stator_accel(0) = 2.76e-3 * w * w * std::sin(w * ts);  // what the stator's accelerometers read
+    auto o = swinging(0.0, 2.76e-3, 3.0, static_cast<double>(t) * 1e-9);
     o.compensation_active = compensating;
     auto acks = m.update(o, t);
     if (!first && !acks.empty()) first = acks.front();

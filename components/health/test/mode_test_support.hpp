@@ -2,7 +2,9 @@
 // observation of a floater that is levitating off the clamps.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "mvip/health/mode_manager.hpp"
 
@@ -42,6 +44,18 @@ inline PlatformObservation floating(double x_m = 0.0) {
   o.lifted_off = true;
   o.coils_off = false;
   o.pose(0) = x_m;
+  return o;
+}
+
+// Lifted off at relative x = offset + amplitude sin(2 pi f t) at time t_s:
+// with `stator_shakes` the swing is the stator's under an inertially still
+// floater, and its accelerometers read that shake; else a quiet stator.
+inline PlatformObservation swinging(double offset_m, double amplitude_m, double f_hz, double t_s,
+                                    bool stator_shakes = true) {
+  const double w = 2.0 * std::numbers::pi * f_hz;
+  auto o = floating(offset_m + amplitude_m * std::sin(w * t_s));
+  o.velocity(0) = amplitude_m * w * std::cos(w * t_s);
+  if (stator_shakes) o.stator_accel(0) = amplitude_m * w * w * std::sin(w * t_s);
   return o;
 }
 

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <numbers>
 
 #include "mode_test_support.hpp"
@@ -49,13 +48,8 @@ enum class Stator { kQuiet, kShaking };
 // inertially still floater, and its accelerometers read that shake.
 bool feed_swing(SettleTracker& s, double offset_m, double amplitude_m, double f_hz, std::uint64_t& t,
                 std::uint64_t span_ns, Stator stator = Stator::kShaking) {
-  const double w = 2.0 * std::numbers::pi * f_hz;
   for (const std::uint64_t end = t + span_ns; t < end; t += kStep) {
-    const double ts = static_cast<double>(t) * 1e-9;
-    auto o = floating(offset_m + amplitude_m * std::sin(w * ts));
-    o.velocity(0) = amplitude_m * w * std::cos(w * ts);
-    if (stator == Stator::kShaking) o.stator_accel(0) = amplitude_m * w * w * std::sin(w * ts);
-    s.observe(o, t);
+    s.observe(swinging(offset_m, amplitude_m, f_hz, static_cast<double>(t) * 1e-9, stator == Stator::kShaking), t);
   }
   return s.settled();
 }

@@ -10,8 +10,8 @@
 namespace mvip::health {
 
 // "Settled at the centre", with hysteresis: a hold starts when every
-// component of the slow pose and velocity is inside its bound (the entry
-// band) and lasts while every component stays inside exit_factor times its
+// component of pose and velocity (as measured, or slow: below) is inside its
+// bound (the entry band) and lasts while every component stays inside exit_factor times its
 // bound (the exit band); only leaving the exit band for longer than
 // exit_persist_s ends it, so one noisy sample never restarts the hold.
 // Settled once the hold has lasted hold_s. The bounds are ~100x the

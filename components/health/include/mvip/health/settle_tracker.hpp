@@ -1,7 +1,8 @@
 // Tracks whether the floater has been settled at the centre for the hold
 // time, with the hysteresis of SettledThresholds (entry band, exit band,
-// exit persistence), on the slow part of its motion (SlowMotionFilter).
-// Time comes in as arguments, so the tracker is deterministic.
+// exit persistence), on the motion as measured or, while the stator shakes
+// (StatorShakeDetector), on its slow part (SlowMotionFilter). Time comes in
+// as arguments, so the tracker is deterministic.
 #pragma once
 
 #include <array>

@@ -65,9 +65,17 @@ function(mvip_add_test)
   else()
     set(T_SECURITY "MVIP_SECURITY=off")
   endif()
-  gtest_discover_tests(${T_NAME}
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${T_SERIAL} ENVIRONMENT "${T_SECURITY}"
+  gtest_discover_tests(${T_NAME} TEST_LIST ${T_NAME}_cases
+    PROPERTIES TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${T_SERIAL} ENVIRONMENT "${T_SECURITY}"
     DISCOVERY_TIMEOUT 30)
+  # Not through PROPERTIES: gtest_discover_tests splits a list value there
+  # ("integration;security"), which shifts every later key/value pair, so
+  # RUN_SERIAL and TIMEOUT silently never reached such tests. A script that
+  # CTest includes after the discovered cases sets the labels as one list.
+  set(labels_script "${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_labels.cmake")
+  file(WRITE "${labels_script}"
+       "if(${T_NAME}_cases)\n  set_tests_properties(\${${T_NAME}_cases} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
 endfunction()
 
 # mvip_add_benchmark(NAME name SOURCES a.cpp ... LIBS lib ...)

@@ -29,6 +29,8 @@ PACKAGES=(
   gnuplot-nox iproute2 procps tmux tcpdump
   # soak and hold benchmarks (tests/soak): status parsing, a core kept busy
   jq stress-ng
+  # the host's own wake-up latency (cyclictest, tests/latency/run-host-floor.sh)
+  rt-tests
 )
 
 # The npm packages of ground/web, exactly as its package-lock.json pins them;

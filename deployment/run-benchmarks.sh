@@ -5,6 +5,9 @@
 #   deployment/run-benchmarks.sh BUILD_DIR loop [run-benchmark.sh options]
 #     the loop benchmark instead (tests/latency/run-benchmark.sh): regenerates
 #     the loop table and plots of docs/performance.md
+#   deployment/run-benchmarks.sh BUILD_DIR host [run-host-floor.sh options]
+#     the host's own wake-up latency (cyclictest, tests/latency/run-host-floor.sh):
+#     regenerates its table in docs/performance.md
 #   deployment/run-benchmarks.sh BUILD_DIR web [run-web-bench.sh options]
 #     the web console's benchmark (ground/web/bench/run-web-bench.sh):
 #     regenerates its table in docs/performance.md
@@ -14,6 +17,10 @@ shift
 if [ "${1:-}" = loop ]; then
   shift
   exec bash "$(dirname "${BASH_SOURCE[0]}")/../tests/latency/run-benchmark.sh" --build "$BUILD" "$@"
+fi
+if [ "${1:-}" = host ]; then
+  shift
+  exec bash "$(dirname "${BASH_SOURCE[0]}")/../tests/latency/run-host-floor.sh" --build "$BUILD" "$@"
 fi
 if [ "${1:-}" = web ]; then
   shift

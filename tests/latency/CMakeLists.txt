@@ -7,7 +7,7 @@
 #                        name their header coil_currents.h
 add_library(mvip_latency_stats STATIC
   src/latency_samples.cpp src/loop_matcher.cpp src/pingpong.cpp src/latency_report.cpp src/process_cpu.cpp
-  src/bench_table.cpp)
+  src/bench_table.cpp src/cpu_poller.cpp)
 target_include_directories(mvip_latency_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mvip_latency_stats PUBLIC mvip_runtime nlohmann_json::nlohmann_json)
 
@@ -20,6 +20,8 @@ target_link_libraries(mvip_latency_dds PUBLIC mvip_latency_stats PRIVATE mvip_la
 
 add_executable(mvip-latency src/main.cpp)
 target_link_libraries(mvip-latency PRIVATE mvip_latency_dds)
+add_executable(mvip-cpu-poller src/cpu_poller_main.cpp)
+target_link_libraries(mvip-cpu-poller PRIVATE mvip_latency_stats CLI11::CLI11)
 
 file(GLOB MVIP_LATENCY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
 mvip_add_test(NAME mvip_latency_tests SOURCES ${MVIP_LATENCY_TESTS} LIBS mvip_latency_stats LABELS unit TIMEOUT 30)

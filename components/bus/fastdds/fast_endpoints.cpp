@@ -5,6 +5,7 @@
 #include "commonPubSubTypes.h"
 #include "health_statusPubSubTypes.h"
 #include "modePubSubTypes.h"
+#include "safety_statePubSubTypes.h"
 #include "sensor_framePubSubTypes.h"
 #include "state_estimatePubSubTypes.h"
 #include "telemetryPubSubTypes.h"

@@ -3,7 +3,11 @@
 namespace mvip::runtime {
 
 namespace {
-bool clamped(msg::Mode m) { return m == msg::Mode::kLocked || m == msg::Mode::kEmergencyLocked; }
+// Modes that never release the clamps: LOCKED and EMERGENCY_LOCKED hold them,
+// LOCKING keeps them as they are (and closes them, centred, on a floater).
+bool keeps_clamps(msg::Mode m) {
+  return m == msg::Mode::kLocked || m == msg::Mode::kEmergencyLocked || m == msg::Mode::kLocking;
+}
 }  // namespace
 
 ModeStateSequence::Verdict ModeStateSequence::judge(const msg::ModeState& s) {
@@ -14,7 +18,7 @@ ModeStateSequence::Verdict ModeStateSequence::judge(const msg::ModeState& s) {
   } else if (s.epoch < epoch_) {
     return refuse(Verdict::kStaleEpoch);
   } else if (s.epoch > epoch_) {
-    if (!clamped(s.mode)) return refuse(Verdict::kUnclampedRestart);
+    if (!keeps_clamps(s.mode)) return refuse(Verdict::kUnclampedRestart);
     verdict = Verdict::kFollowed;
   } else if (s.seq <= seq_) {
     return refuse(Verdict::kOutOfSequence);
@@ -36,7 +40,7 @@ std::string ModeStateSequence::describe(Verdict v, const msg::ModeState& s) cons
     case Verdict::kStaleEpoch:
       return sample + " refused: older than the followed manager's epoch " + std::to_string(epoch_);
     case Verdict::kUnclampedRestart:
-      return sample + " refused: a restarted mode manager is followed from its first LOCKED or EMERGENCY_LOCKED state";
+      return sample + " refused: a restarted mode manager is followed from its first LOCKED, LOCKING or EMERGENCY_LOCKED state";
   }
   return sample;
 }

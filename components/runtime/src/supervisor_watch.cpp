@@ -1,10 +1,15 @@
-#include "mvip/control/supervisor_watch.hpp"
+#include "mvip/runtime/supervisor_watch.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace mvip::control {
+namespace mvip::runtime {
+
+msg::Mode unsupervised_mode(msg::Mode last) {
+  if (last == msg::Mode::kLocked || last == msg::Mode::kEmergencyLocked) return last;
+  return msg::Mode::kLocking;
+}
 
 SupervisorWatch::SupervisorWatch(const SupervisorWatchConfig& config) {
   if (!std::isfinite(config.silence_ms) || config.silence_ms < 1.0) {
@@ -24,10 +29,10 @@ std::optional<msg::ModeState> SupervisorWatch::check(std::uint64_t now_ns) {
   // A clock that reads earlier than the last sample is no silence.
   if (!last_ || silent_ || now_ns < last_heard_ns_ || now_ns - last_heard_ns_ < silence_ns_) return std::nullopt;
   silent_ = true;
-  msg::ModeState locked = *last_;
-  locked.mode = msg::Mode::kEmergencyLocked;
-  locked.active_command_id = 0;
-  return locked;
+  msg::ModeState fallback = *last_;
+  fallback.mode = unsupervised_mode(last_->mode);
+  fallback.active_command_id = 0;
+  return fallback;
 }
 
-}  // namespace mvip::control
+}  // namespace mvip::runtime

@@ -12,7 +12,7 @@ namespace {
 
 const char* yes_no(bool b) { return b ? "yes" : "no"; }
 
-// "clamps open, coils on, lifted off, contact no (2 so far), driver locking by itself"
+// "clamps open, coils on, lifted off yes, contact no (2 so far), clamp driver unsupervised"
 std::string safety_text(const std::optional<msg::SafetyState>& s) {
   if (!s) return "no SafetyState";
   char buf[128];

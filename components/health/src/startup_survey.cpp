@@ -10,17 +10,8 @@ using msg::Mode;
 
 namespace {
 
-const char* yes_no(bool b) { return b ? "yes" : "no"; }
-
-// "clamps open, coils on, lifted off yes, contact no (2 so far), clamp driver unsupervised"
 std::string safety_text(const std::optional<msg::SafetyState>& s) {
-  if (!s) return "no SafetyState";
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "clamps %s, coils %s, lifted off %s, contact %s (%llu so far)%s",
-                s->clamps_engaged ? "engaged" : "open", s->coils_energised ? "on" : "off", yes_no(s->lifted_off),
-                yes_no(s->contact), static_cast<unsigned long long>(s->contact_count),
-                s->supervisor_lost ? ", clamp driver unsupervised" : "");
-  return buf;
+  return s ? msg::describe(*s) : std::string("no SafetyState");
 }
 
 std::string evidence_text(const StartupEvidence& e, double waited_s) {

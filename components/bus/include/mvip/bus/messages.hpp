@@ -319,5 +319,9 @@ const char* to_string(ComponentState s);
 const char* to_string(AckStage s);
 const char* to_string(Severity s);
 const char* to_string(CommandKind k);
+// "clamps engaged, coils off, lifted off no, contact no (0 so far)" and, when
+// set, ", clamp driver unsupervised": the one wording of a SafetyState for
+// people (health's event 110, the console's status).
+std::string describe(const SafetyState& s);
 
 }  // namespace mvip::msg

@@ -5,20 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "../src/health_node.hpp"
+#include "mode_test_support.hpp"
 
 namespace mvip::health {
 namespace {
 
 using msg::Mode;
-
-// What the plant (or the clamp and coil drivers) says.
-msg::SafetyState safety(bool clamped, bool coils_on, bool lifted_off) {
-  msg::SafetyState s;
-  s.clamps_engaged = clamped;
-  s.coils_energised = coils_on;
-  s.lifted_off = lifted_off;
-  return s;
-}
+using test::safety;
 
 msg::StateEstimate centred_estimate() {
   msg::StateEstimate e;

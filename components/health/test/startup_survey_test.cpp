@@ -16,14 +16,7 @@ namespace {
 
 using msg::Mode;
 using test::kMs;
-
-msg::SafetyState safety(bool clamped, bool coils_on, bool lifted_off) {
-  msg::SafetyState s;
-  s.clamps_engaged = clamped;
-  s.coils_energised = coils_on;
-  s.lifted_off = lifted_off;
-  return s;
-}
+using test::safety;
 
 // Killed during ISOLATE and restarted: floating, control isolating, loop running.
 StartupEvidence isolating() {

@@ -78,6 +78,9 @@ live=$(node "$ROOT/ground/web/bench/web-pages-bench.mjs" "$url" "$PAGES" "$SECON
 for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
 for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
 pids=()
+echo "$live" >&2  # every page's figures, for the reader of the run
+slow=$(grep -o '[0-9]* [a-z]* dropped to slow pages.*' "$work/serve.log" || echo "? dropped to slow pages")
+say "$slow"
 unset MVIP_SECURITY_DIR
 export MVIP_SECURITY=off  # the archive server and tools below join no bus
 
@@ -104,15 +107,17 @@ export_s=$(( $(date +%s%N) - start_ns ))e-9
 mcap_bytes=$(stat -c %s "$work/big.mcap")
 
 section="$work/section.md"
-node - "$live" "$history_median" "$history_max" "$points" "$bytes" "$export_s" "$mcap_bytes" >"$work/rows.md" <<'JS'
-const [live, hMed, hMax, points, bytes, exportS, mcapBytes] = process.argv.slice(2);
+node - "$live" "$history_median" "$history_max" "$points" "$bytes" "$export_s" "$mcap_bytes" "$slow" >"$work/rows.md" <<'JS'
+const [live, hMed, hMax, points, bytes, exportS, mcapBytes, slow] = process.argv.slice(2);
 const l = JSON.parse(live);
 const v = (x, target, ok) => `${x} (target ${target}: ${ok ? "met" : "**not met**"})`;
 const [n, span] = points.split(" ");
 console.log("| measurement | figure |");
 console.log("|---|---|");
 console.log(`| ${l.pages} pages, ${l.seconds} s, point age on the page p50 / p99 / p99.9 / max | ${l.p50_ms} / ${v(l.p99_ms, "p99 <= 100 ms", l.p99_ms <= 100)} / ${l.p999_ms} / ${l.max_ms} ms |`);
-console.log(`| points per second per page | ${l.per_page.map((p) => p.points_per_s.toFixed(0)).join(", ")} |`);
+console.log(`| of which writer -> the server's write of the message, p50 / p99 | ${l.server_p50_ms} / ${l.server_p99_ms} ms |`);
+console.log(`| of which the server's write -> the page, p50 / p99 | ${l.after_p50_ms} / ${l.after_p99_ms} ms |`);
+console.log(`| points per second per page; ${slow.replace(/^\?/, "unknown")} | ${l.per_page.map((p) => p.points_per_s.toFixed(0)).join(", ")} |`);
 console.log(`| server CPU, % of one core | ${v(l.server_cpu_percent.toFixed(1), "< 10 %", l.server_cpu_percent < 10)} |`);
 console.log(`| 1 h history query, one point thinned to 1,400 (${n} points over ${span} s), median / max of 5 | ${(+hMed).toFixed(3)} / ${v((+hMax).toFixed(3), "<= 1 s", +hMax <= 1)} s |`);
 const mbs = bytes / 1e6 / exportS;

@@ -6,6 +6,8 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <algorithm>
+#include <chrono>
 #include <deque>
 #include <optional>
 #include <stdexcept>
@@ -79,6 +81,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       ++server_.dropped_;
     }
     queue_.push_back(text);
+    server_.deepest_queue_ = std::max(server_.deepest_queue_, queue_.size());
     if (!writing_) write();
   }
   void close() { server_.sessions_.erase(shared_from_this()); }
@@ -95,6 +98,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void write() {
     writing_ = true;
     ws_.text(true);
+    // when the message leaves the queue (Unix ms): a page tells the server's
+    // share of a point's age from the transport's and its own
+    const double sent_ms = std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+    queue_.front().insert(1, "\"sent\":" + std::to_string(sent_ms) + ",");
     ws_.async_write(net::buffer(queue_.front()), [self = shared_from_this()](beast::error_code ec, std::size_t) {
       self->queue_.pop_front();
       self->writing_ = false;

@@ -44,6 +44,7 @@ class HttpServer {
   void broadcast(const std::string& text);
   std::size_t pages() const { return sessions_.size(); }
   std::uint64_t dropped() const { return dropped_; }
+  std::size_t deepest_queue() const { return deepest_queue_; }
 
  private:
   struct Impl;
@@ -52,6 +53,7 @@ class HttpServer {
   unsigned short port_ = 0;
   std::set<std::shared_ptr<WsSession>> sessions_;
   std::uint64_t dropped_ = 0;
+  std::size_t deepest_queue_ = 0;
 };
 
 }  // namespace mvip::ground::web

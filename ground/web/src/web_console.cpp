@@ -232,7 +232,8 @@ int run_web_console(bus::Participant* participant, const core::PlatformConfig& p
   Pump pump{io, boost::asio::steady_timer(io), console, server, end};
   schedule_pump(pump);
   io.run();
-  if (server.dropped()) err << "mvip-ground serve: " << server.dropped() << " messages dropped to slow pages\n";
+  err << "mvip-ground serve: " << server.dropped() << " messages dropped to slow pages, at most " << server.deepest_queue()
+      << " queued for one page\n";
   return 0;
 }
 

@@ -6,9 +6,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
-#include <algorithm>
 #include <chrono>
-#include <deque>
 #include <optional>
 #include <stdexcept>
 
@@ -21,6 +19,8 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
 namespace {
+
+constexpr int kSendBufferBytes = 32 * 1024;  // the kernel doubles it: about 0.3 s of the whole dictionary
 
 std::string decode_url(const std::string& s) {
   std::string out;
@@ -66,7 +66,16 @@ HttpRequest to_request(const http::request<http::string_body>& req) {
 
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(tcp::socket socket, HttpServer& server) : ws_(std::move(socket)), server_(server) {}
+  WsSession(tcp::socket socket, HttpServer& server) : ws_(std::move(socket)), server_(server) {
+    // a message is written whole and as soon as it is due: Nagle would hold
+    // it for the ACK of the previous one (up to a delayed ACK's 40 ms)
+    beast::error_code ec;
+    ws_.next_layer().set_option(tcp::no_delay(true), ec);
+    // A small kernel send buffer, so that what a slow page has not read waits
+    // in its outbox (merged, bounded) and not in the socket: autotuned, it
+    // grew to 4 MB, 15 s of the dictionary, that the page read seconds late.
+    ws_.next_layer().set_option(net::socket_base::send_buffer_size(kSendBufferBytes), ec);
+  }
 
   void start(http::request<http::string_body> req) {
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
@@ -75,13 +84,14 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       self->read();
     });
   }
-  void send(const std::string& text) {
-    if (queue_.size() >= HttpServer::kMaxQueued) {
-      queue_.pop_front();
-      ++server_.dropped_;
-    }
-    queue_.push_back(text);
-    server_.deepest_queue_ = std::max(server_.deepest_queue_, queue_.size());
+  void send_points(const PointBatch& batch) {
+    const auto before = outbox_.dropped_points();
+    outbox_.add_points(batch);
+    server_.dropped_points_ += outbox_.dropped_points() - before;
+    if (!writing_) write();
+  }
+  void send_panel(const std::shared_ptr<const std::string>& message) {
+    outbox_.set_panel(message);
     if (!writing_) write();
   }
   void close() { server_.sessions_.erase(shared_from_this()); }
@@ -95,25 +105,26 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       self->read();
     });
   }
+  // One message at a time: what the pump adds meanwhile waits in the outbox
+  // and leaves as one message when this write completes.
   void write() {
+    if (outbox_.empty()) return;
     writing_ = true;
-    ws_.text(true);
-    // when the message leaves the queue (Unix ms): a page tells the server's
-    // share of a point's age from the transport's and its own
     const double sent_ms = std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
-    queue_.front().insert(1, "\"sent\":" + std::to_string(sent_ms) + ",");
-    ws_.async_write(net::buffer(queue_.front()), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      self->queue_.pop_front();
+    out_ = outbox_.take(sent_ms);
+    ws_.text(true);
+    ws_.async_write(net::buffer(out_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
       self->writing_ = false;
       if (ec) return self->close();
-      if (!self->queue_.empty()) self->write();
+      self->write();
     });
   }
 
   websocket::stream<tcp::socket> ws_;
   HttpServer& server_;
   beast::flat_buffer in_;
-  std::deque<std::string> queue_;
+  PageOutbox outbox_;
+  std::string out_;  // the message being written
   bool writing_ = false;
 };
 
@@ -205,9 +216,15 @@ HttpServer::~HttpServer() {
   impl_->acceptor.close(ec);
 }
 
-void HttpServer::broadcast(const std::string& text) {
+void HttpServer::broadcast_points(const PointBatch& batch) {
   const auto copy = sessions_;  // a failing send may erase its session
-  for (const auto& s : copy) s->send(text);
+  for (const auto& s : copy) s->send_points(batch);
+}
+
+void HttpServer::broadcast_panel(const std::string& message) {
+  const auto shared = std::make_shared<const std::string>(message);
+  const auto copy = sessions_;
+  for (const auto& s : copy) s->send_panel(shared);
 }
 
 }  // namespace mvip::ground::web

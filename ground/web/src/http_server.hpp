@@ -1,8 +1,8 @@
 // The web console's transport: HTTP/1.1 and WebSocket on Boost.Beast, one
 // thread (the io_context's). Requests go to one handler; WebSocket pages on
-// /ws receive what broadcast() sends. A page that falls behind (more than
-// kMaxQueued messages waiting) loses the oldest, counted, rather than
-// growing the server's memory.
+// /ws receive the live points and the panel, each page through its own
+// PageOutbox (page_outbox.hpp: what waits while a write is under way goes
+// out as one message, at most 1 s of points waits, the panel newest-wins).
 #pragma once
 
 #include <boost/asio/io_context.hpp>
@@ -11,6 +11,8 @@
 #include <memory>
 #include <set>
 #include <string>
+
+#include "page_outbox.hpp"
 
 namespace mvip::ground::web {
 
@@ -32,7 +34,6 @@ class WsSession;
 
 class HttpServer {
  public:
-  static constexpr std::size_t kMaxQueued = 256;
   using Handler = std::function<HttpReply(const HttpRequest&)>;
 
   // Listens on address:port (port 0: any free port); throws
@@ -41,10 +42,10 @@ class HttpServer {
   ~HttpServer();
   unsigned short port() const { return port_; }
   // To every open WebSocket page. Call on the io_context's thread.
-  void broadcast(const std::string& text);
+  void broadcast_points(const PointBatch& batch);
+  void broadcast_panel(const std::string& message);
   std::size_t pages() const { return sessions_.size(); }
-  std::uint64_t dropped() const { return dropped_; }
-  std::size_t deepest_queue() const { return deepest_queue_; }
+  std::uint64_t dropped_points() const { return dropped_points_; }
 
  private:
   struct Impl;
@@ -52,8 +53,7 @@ class HttpServer {
   std::unique_ptr<Impl> impl_;
   unsigned short port_ = 0;
   std::set<std::shared_ptr<WsSession>> sessions_;
-  std::uint64_t dropped_ = 0;
-  std::size_t deepest_queue_ = 0;
+  std::uint64_t dropped_points_ = 0;
 };
 
 }  // namespace mvip::ground::web

@@ -208,8 +208,8 @@ void schedule_pump(Pump& p) {
     if (ec) return;
     if (runtime::shutdown_requested() || std::chrono::steady_clock::now() > p.end) return p.io.stop();
     auto points = p.console.pump();
-    if (!points.empty()) p.server.broadcast(json{{"type", "points"}, {"points", std::move(points)}}.dump());
-    if (++p.tick % 10 == 0) p.server.broadcast(json{{"type", "panel"}, {"panel", p.console.panel()}}.dump());
+    if (!points.empty()) p.server.broadcast_points(PointBatch::of(points));
+    if (++p.tick % 10 == 0) p.server.broadcast_panel(json{{"type", "panel"}, {"panel", p.console.panel()}}.dump());
     schedule_pump(p);
   });
 }
@@ -232,8 +232,7 @@ int run_web_console(bus::Participant* participant, const core::PlatformConfig& p
   Pump pump{io, boost::asio::steady_timer(io), console, server, end};
   schedule_pump(pump);
   io.run();
-  err << "mvip-ground serve: " << server.dropped() << " messages dropped to slow pages, at most " << server.deepest_queue()
-      << " queued for one page\n";
+  err << "mvip-ground serve: " << server.dropped_points() << " points dropped to slow pages\n";
   return 0;
 }
 

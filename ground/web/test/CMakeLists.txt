@@ -1,4 +1,4 @@
-mvip_add_test(NAME mvip_ground_web_tests SOURCES web_feed_test.cpp LIBS mvip_ground_web LABELS unit TIMEOUT 60)
+mvip_add_test(NAME mvip_ground_web_tests SOURCES web_feed_test.cpp page_outbox_test.cpp LIBS mvip_ground_web LABELS unit TIMEOUT 60)
 target_include_directories(mvip_ground_web_tests PRIVATE ${PROJECT_SOURCE_DIR}/ground/web/src)
 
 # The web console in a real browser (label web): headless Debian chromium

@@ -87,7 +87,12 @@ replay_between() {  # publisher/replay stack, recorder stack
   start_recorder "$2" "$a"
   publish_when_recorder_matched "$a" "$synth" --dds "$1" --domain $domain --period-ms 5 || fail "synthetic publisher"
   stop_recorder "$a"
-  expect_samples "$a" 176
+  # The synthetic publisher writes 16 samples of every type (interop::kValueSamples)
+  # and the recorder records every topic of the catalogue.
+  local topics
+  topics=$(sed -n 's/^mvip-record: recording \([0-9]*\) topics.*/\1/p' "$(log_of "$a").stdout")
+  [ -n "$topics" ] || fail "the recorder did not say how many topics it records"
+  expect_samples "$a" $((topics * 16))
   start_recorder "$2" "$b"
   publish_when_recorder_matched "$b" "$replay" "$a" --dds "$1" --domain $domain --rate 1 --wait-readers 8 || fail "replay"
   stop_recorder "$b"

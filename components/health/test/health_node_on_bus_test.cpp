@@ -32,7 +32,6 @@ TEST(HealthNodeOnBus, JudgesABoundedNumberOfCommandsPerStepAndLosesNone) {
   HealthOptions options;
   options.mode_state_period_s = 1e-6;  // a ModeState (with the counters) after every step
   options.intake.max_commands_per_step = 8;
-  options.startup_wait_s = 1e-3;  // no plant or loop here: the start survey decides at the first step
   HealthNode node(runtime::NodeContext{*participant, platform, "health_bus_test"}, options);
   auto commands = participant->create_writer(bus::topics::kModeCommand);
   auto states = participant->create_reader(bus::topics::kModeState);

@@ -14,7 +14,7 @@ add_library(mvip_integration_support INTERFACE)
 target_link_libraries(mvip_integration_support INTERFACE mvip_system_harness GTest::gtest)
 
 file(GLOB MVIP_IT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/(replay|calibration|mode_cycling|health_restart)_test\\.cpp$")
+list(FILTER MVIP_IT_TESTS EXCLUDE REGEX "/(replay|calibration|mode_cycling)_test\\.cpp$")
 mvip_add_test(NAME mvip_integration_tests SOURCES ${MVIP_IT_TESTS} LIBS mvip_integration_support
               LABELS integration TIMEOUT 240 SERIAL SECURED)
 # The cross-vendor replay tests are interop tests too (label interop, names
@@ -28,10 +28,6 @@ mvip_add_test(NAME mvip_calibration_system_tests SOURCES calibration_test.cpp LI
 # Six mode cycles with a CALIBRATE among them, and cycles on the shaken stator.
 mvip_add_test(NAME mvip_mode_cycling_system_tests SOURCES mode_cycling_test.cpp LIBS mvip_integration_support
               LABELS integration TIMEOUT 600 SERIAL SECURED)
-# The mode manager killed during ISOLATE and restarted, twice (before and
-# after the clamp driver's own lock): its own binary and bound.
-mvip_add_test(NAME mvip_health_restart_system_tests SOURCES health_restart_test.cpp LIBS mvip_integration_support
-              LABELS integration TIMEOUT 300 SERIAL SECURED)
 set(MVIP_SYSTEM_EXECUTABLES mvip-ground mvip-record mvip-replay mvip-archive mvip-plant mvip-sensing mvip-control
     mvip-allocation mvip-health mvip-calibration)
 if(MVIP_BUILD_TESTS)
@@ -39,5 +35,4 @@ if(MVIP_BUILD_TESTS)
   add_dependencies(mvip_replay_tests ${MVIP_SYSTEM_EXECUTABLES})
   add_dependencies(mvip_calibration_system_tests ${MVIP_SYSTEM_EXECUTABLES})
   add_dependencies(mvip_mode_cycling_system_tests ${MVIP_SYSTEM_EXECUTABLES})
-  add_dependencies(mvip_health_restart_system_tests ${MVIP_SYSTEM_EXECUTABLES})
 endif()

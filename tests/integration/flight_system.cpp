@@ -99,16 +99,6 @@ runtime::ChildProcess& FlightSystem::process(const std::string& component) {
   throw std::invalid_argument("no component '" + component + "' in this flight system");
 }
 
-void FlightSystem::restart(const std::string& component) {
-  for (auto& [name, p] : processes_) {
-    if (name != component) continue;
-    if (p->running()) throw std::logic_error("restart: " + component + " is still running");
-    p = std::make_unique<runtime::ChildProcess>(p->spec());
-    return;
-  }
-  throw std::invalid_argument("no component '" + component + "' in this flight system");
-}
-
 std::string FlightSystem::not_running() {
   std::string out;
   for (auto& [name, p] : processes_) {

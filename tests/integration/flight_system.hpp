@@ -48,10 +48,6 @@ class FlightSystem {
   const FlightSystemSpec& spec() const { return spec_; }
   const std::string& stack_of(const std::string& component) const;
   runtime::ChildProcess& process(const std::string& component);
-  // Starts `component` again with the same arguments once it has stopped
-  // (killed by a test, say), as a launcher's restart does; it logs on into
-  // the same file. Throws std::logic_error while it still runs.
-  void restart(const std::string& component);
   const std::string& security_dir() const { return security_dir_; }
   // Every component still running; the names of those that are not, else empty.
   std::string not_running();

@@ -17,7 +17,7 @@ set(TEST_TIMEOUT 30)    # CTest's backstop per test
 
 # Must match MVIP_MESSAGE_TYPES: interop_type_list_matches_messages checks.
 set(MVIP_INTEROP_TYPES SensorFrame StateEstimate WrenchCommand CoilCurrents HealthStatus
-    ModeCommand CommandAck ModeState PlatformTelemetry Event CalibrationResult SafetyState)
+    ModeCommand CommandAck ModeState PlatformTelemetry Event CalibrationResult)
 set(MVIP_INTEROP_PAIRS fast:cyclone cyclone:fast fast:fast cyclone:cyclone)
 
 set(MVIP_INTEROP_DOMAIN 20)
@@ -70,7 +70,7 @@ mvip_interop_pair(CASE dispose TYPE HealthStatus PAIR fast:cyclone READER_ARGS -
 
 # A reader that joins after everything was written gets the writer's
 # transient-local history (the kCommandStatus profile).
-foreach(type CommandAck ModeState CalibrationResult SafetyState)
+foreach(type CommandAck ModeState CalibrationResult)
   foreach(pair fast:cyclone cyclone:fast)
     mvip_interop_pair(CASE late-join TYPE ${type} PAIR ${pair})
   endforeach()

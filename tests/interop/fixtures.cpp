@@ -264,7 +264,6 @@ MVIP_DEFINE_KEYLESS(ModeState)
 MVIP_DEFINE_KEYLESS(PlatformTelemetry)
 MVIP_DEFINE_KEYLESS(Event)
 MVIP_DEFINE_KEYLESS(CalibrationResult)
-MVIP_DEFINE_KEYLESS(SafetyState)
 #undef MVIP_DEFINE_KEYLESS
 
 #define MVIP_DEFINE_SCRIPT(T, FIELDS)                                 \

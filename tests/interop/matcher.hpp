@@ -40,11 +40,11 @@ class Matcher {
                        ") was not delivered before its next sample");
       q.pop_front();
     }
-    if (q.empty()) return "unexpected extra sample for instance '" + key + "': " + interop::describe(s.data);
+    if (q.empty()) return "unexpected extra sample for instance '" + key + "': " + describe(s.data);
     const auto [index, want] = q.front();
     if (want.disposal)
       return "expected the disposal of instance '" + key + "' (step #" + std::to_string(index) +
-             "), received a sample first: " + interop::describe(s.data);
+             "), received a sample first: " + describe(s.data);
     if (auto m = first_mismatch(want.sample, s.data))
       return "sample #" + std::to_string(index) + " differs: " + *m;
     q.pop_front();
@@ -68,7 +68,7 @@ class Matcher {
       if (!q.empty() && (!first || q.front().first < first->first)) first = q.front();
     if (!first) return "nothing";
     return (first->second.disposal ? "disposal of instance '" + key_of(first->second.sample) + "'"
-                                   : "sample " + interop::describe(first->second.sample)) +
+                                   : "sample " + describe(first->second.sample)) +
            " (step #" + std::to_string(first->first) + ")";
   }
 

@@ -146,7 +146,7 @@ int run_reader(bus::Participant& p, const bus::Topic<T>& topic, const PeerOption
       batch.swap(inbox->samples);
     }
     for (const auto& s : batch) {
-      if (o.demo && s.info.valid_data) ctx.say(std::string("  ") + to_string(o.stack) + " received " + interop::describe(s.data));
+      if (o.demo && s.info.valid_data) ctx.say(std::string("  ") + to_string(o.stack) + " received " + describe(s.data));
       if (auto err = m.accept(s)) {
         ctx.say("FAIL " + me + ": " + *err);
         return 1;

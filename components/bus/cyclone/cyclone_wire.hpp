@@ -15,7 +15,6 @@
 #include "common.h"
 #include "health_status.h"
 #include "mode.h"
-#include "safety_state.h"
 #include "sensor_frame.h"
 #include "state_estimate.h"
 #include "telemetry.h"

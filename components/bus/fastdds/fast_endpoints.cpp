@@ -5,7 +5,6 @@
 #include "commonPubSubTypes.h"
 #include "health_statusPubSubTypes.h"
 #include "modePubSubTypes.h"
-#include "safety_statePubSubTypes.h"
 #include "sensor_framePubSubTypes.h"
 #include "state_estimatePubSubTypes.h"
 #include "telemetryPubSubTypes.h"

@@ -41,9 +41,6 @@ std::vector<TopicAccess> make_table() {
       row(t::kModeState, {R::kHealth}, P::kEncrypt),
       row(t::kEvent, {R::kHealth, R::kPlant, R::kCalibration}, P::kEncrypt),
       row(t::kCalibrationResult, {R::kCalibration}, P::kEncrypt),
-      // What the mode manager decides clamping and lift-off from: only the
-      // plant (the clamp and coil drivers) may say it, and nobody may forge it.
-      row(t::kSafetyState, {R::kPlant}, P::kEncrypt),
   };
 }
 

@@ -1,7 +1,5 @@
 #include "mvip/bus/messages.hpp"
 
-#include <cstdio>
-
 namespace mvip::msg {
 
 const char* to_string(Mode m) {
@@ -54,16 +52,6 @@ const char* to_string(CommandKind k) {
     case CommandKind::kAckFault: return "ACK_FAULT";
   }
   return "UNKNOWN";
-}
-
-std::string describe(const SafetyState& s) {
-  const auto yes_no = [](bool b) { return b ? "yes" : "no"; };
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "clamps %s, coils %s, lifted off %s, contact %s (%llu so far)%s",
-                s.clamps_engaged ? "engaged" : "open", s.coils_energised ? "on" : "off", yes_no(s.lifted_off),
-                yes_no(s.contact), static_cast<unsigned long long>(s.contact_count),
-                s.supervisor_lost ? ", clamp driver unsupervised" : "");
-  return buf;
 }
 
 }  // namespace mvip::msg

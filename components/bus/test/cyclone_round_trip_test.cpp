@@ -72,9 +72,6 @@ msg::CalibrationResult calibration_result() {
   return c;
 }
 
-// Every flag away from its default (clamped, nothing else).
-msg::SafetyState safety_state() { return {121, false, true, true, true, 122, true}; }
-
 template <class T>
 void expect_round_trip(const Topic<T>& topic, const T& sent) {
   ASSERT_FALSE(sent == T{}) << "test sample must differ from the default";
@@ -103,7 +100,6 @@ TEST(CycloneRoundTrip, ModeStateArrivesUnchanged) { expect_round_trip(topics::kM
 TEST(CycloneRoundTrip, PlatformTelemetryArrivesUnchanged) { expect_round_trip(topics::kPlatformTelemetry, platform_telemetry()); }
 TEST(CycloneRoundTrip, EventArrivesUnchanged) { expect_round_trip(topics::kEvent, event()); }
 TEST(CycloneRoundTrip, CalibrationResultArrivesUnchanged) { expect_round_trip(topics::kCalibrationResult, calibration_result()); }
-TEST(CycloneRoundTrip, SafetyStateArrivesUnchanged) { expect_round_trip(topics::kSafetyState, safety_state()); }
 
 TEST(CycloneRoundTrip, EmptySequencesAndStringsArriveEmpty) {
   msg::HealthStatus h = health_status();

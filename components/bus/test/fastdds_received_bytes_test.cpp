@@ -10,7 +10,6 @@
 #include "coil_currentsPubSubTypes.h"
 #include "health_statusPubSubTypes.h"
 #include "modePubSubTypes.h"
-#include "safety_statePubSubTypes.h"
 #include "sensor_framePubSubTypes.h"
 #include "state_estimatePubSubTypes.h"
 #include "telemetryPubSubTypes.h"

@@ -66,7 +66,6 @@ msg::CalibrationResult sample_of(TypeTag<msg::CalibrationResult>) {
   std::iota(r.residual_history.begin(), r.residual_history.end(), 0.5);
   return r;
 }
-msg::SafetyState sample_of(TypeTag<msg::SafetyState>) { return {56, false, true, true, true, 57, true}; }
 
 template <class T>
 constexpr const Topic<T>& topic_of();

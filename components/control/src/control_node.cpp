@@ -7,7 +7,7 @@
 namespace mvip::control {
 
 ControlNode::ControlNode(const runtime::NodeContext& ctx, const ControlLawConfig& config,
-                         const runtime::SupervisorWatchConfig& supervisor)
+                         const SupervisorWatchConfig& supervisor)
     : name_(ctx.instance_name),
       law_(ctx.platform, config),
       supervisor_(supervisor),
@@ -25,7 +25,7 @@ void ControlNode::poll(std::uint64_t now_ns) {
     law_.set_mode_state(*state);
     supervisor_.heard(*state, now_ns);
   }
-  if (const auto fallback = supervisor_.check(now_ns)) law_.set_mode_state(*fallback);
+  if (const auto locked = supervisor_.check(now_ns)) law_.set_mode_state(*locked);
   if (const auto* currents = currents_.take()) law_.set_coil_currents(*currents);
   // Rare (once per calibration run): the law's outcome text is the one
   // allocation the loop thread may make; the text is moved, not copied, to
@@ -55,8 +55,8 @@ void ControlNode::log_changes(const Status& s) {
     logged_mode_ = s.law.mode();
   }
   if (s.supervisor.silent() && !logged_silent_) {
-    spdlog::error("{}: no ModeState for {:.0f} ms: mode manager lost, {} on its own", name_,
-                  s.supervisor.silence_ms(), msg::to_string(s.law.mode()));
+    spdlog::error("{}: no ModeState for {:.0f} ms: mode manager lost, EMERGENCY_LOCKED (zero wrench)", name_,
+                  s.supervisor.silence_ms());
   }
   logged_silent_ = s.supervisor.silent();
   CalibrationOutcome c;
@@ -74,9 +74,7 @@ void ControlNode::report(std::uint64_t now_ns, runtime::LoopReport& report) {
   auto& health = report.health();
   const auto assessment = s.law.assess();
   health.set_state(assessment.state, assessment.detail);
-  if (s.supervisor.silent()) {
-    health.set_state(msg::ComponentState::kDegraded, std::string("supervisor silent: ") + msg::to_string(s.law.mode()));
-  }
+  if (s.supervisor.silent()) health.set_state(msg::ComponentState::kDegraded, "supervisor silent: EMERGENCY_LOCKED");
   health.set_mode(s.law.mode());
   health.set_coil_health(s.law.coil_health_mask());
 }

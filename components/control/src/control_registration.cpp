@@ -7,11 +7,11 @@ namespace mvip::control {
 
 runtime::ComponentRegistration registration() {
   auto opts = std::make_shared<ControlLawConfig>();
-  auto supervisor = std::make_shared<runtime::SupervisorWatchConfig>();
+  auto supervisor = std::make_shared<SupervisorWatchConfig>();
   return {"control",
           [opts, supervisor](CLI::App& app) {
             app.add_option("--supervisor-silence-ms", supervisor->silence_ms,
-                           "no ModeState this long: the mode manager is lost, LOCKING (a clamped platform stays clamped)")
+                           "no ModeState this long: the mode manager is lost, EMERGENCY_LOCKED")
                 ->capture_default_str()->check(CLI::Range(1.0, 600000.0));
             app.add_option("--telemetry-rate-hz", opts->telemetry_rate_hz, "PlatformTelemetry rate")
                 ->capture_default_str()->check(CLI::PositiveNumber);

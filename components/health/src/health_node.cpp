@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mvip/bus/topics.hpp"
+#include "mvip/health/mode_rules.hpp"
 #include "mvip/runtime/clock.hpp"
 
 namespace mvip::health {
@@ -15,6 +16,36 @@ namespace mvip::health {
 using msg::Mode;
 
 // ---------------------------------------------------------------- DDS-free parts
+
+PlantReport parse_plant_report(const std::string& detail) {
+  PlantReport r;
+  std::string text = detail;
+  for (char& c : text) {
+    if (c == ',' || c == ';') c = ' ';
+  }
+  std::istringstream words(text);
+  std::string w;
+  while (words >> w) {
+    if (w == "clamps=engaged" || w == "locked") r.clamps_engaged = true;
+    if (w == "clamps=open" || w == "free") r.clamps_engaged = false;
+    if (w == "lift=1") r.lifted_off = true;
+    if (w == "lift=0") r.lifted_off = false;
+    if (w == "coils=off") r.coils_off = true;
+    if (w == "coils=on") r.coils_off = false;
+  }
+  return r;
+}
+
+PlantReport select_plant_report(const std::vector<std::string>& reporters,
+                                const std::map<std::string, msg::HealthStatus>& latest) {
+  for (const auto& name : reporters) {
+    const auto it = latest.find(name);
+    if (it == latest.end() || it->second.state == msg::ComponentState::kStarting) continue;
+    const auto r = parse_plant_report(it->second.detail);
+    if (r.clamps_engaged || r.coils_off || r.lifted_off) return r;
+  }
+  return {};
+}
 
 void CalibrationRunTracker::on_mode(Mode mode, std::uint64_t now_ns) {
   if (mode == Mode::kCalibrate && mode_ != Mode::kCalibrate) {
@@ -45,6 +76,8 @@ bool valid_estimate(const msg::StateEstimate& e) {
   return (e.valid_mask & msg::kPsdBits) == msg::kPsdBits && e.pose.allFinite() && e.velocity.allFinite();
 }
 
+bool is_clamped_mode(Mode m) { return m == Mode::kLocked || m == Mode::kEmergencyLocked; }
+
 }  // namespace
 
 PlatformObservation build_observation(const ObservationInputs& in, const FdirAssessment& fdir) {
@@ -59,10 +92,9 @@ PlatformObservation build_observation(const ObservationInputs& in, const FdirAss
     }
   }
   if (in.estimate) o.platform_s = static_cast<double>(in.estimate->sensor_seq) / in.loop_rate_hz;
-  // The hardware's own word, typed: never the mode, the currents or a text.
-  o.clamped = in.safety && in.safety->clamps_engaged;
-  o.coils_off = in.safety && !in.safety->coils_energised;
-  o.lifted_off = in.safety && in.safety->lifted_off && !in.safety->clamps_engaged;
+  o.clamped = in.plant.clamps_engaged.value_or(is_clamped_mode(in.mode));
+  o.coils_off = in.plant.coils_off.value_or(!in.currents || in.currents->current.isZero(0.0));
+  o.lifted_off = !o.clamped && is_floating(in.mode) && o.estimate_valid && in.plant.lifted_off.value_or(true);
   o.compensation_active = in.wrench && in.wrench->mode == Mode::kIsolate;
   o.calibration = in.calibration;
   o.calibration_detail = in.calibration_detail;
@@ -93,6 +125,13 @@ std::unique_ptr<bus::Participant> command_participant(const bus::Participant& no
   return bus::create_participant(node.config());
 }
 
+bool listed(const std::vector<std::string>& names, const std::string& name) {
+  for (const auto& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& options)
@@ -101,7 +140,6 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       manager_(options.mode_manager, runtime::monotonic_ns()),
       monitor_(ctx.platform, options.fault_monitor, runtime::monotonic_ns() + seconds_ns(options.startup_grace_s)),
       intake_(options.intake),
-      survey_(options.startup_wait_s, runtime::monotonic_ns()),
       ack_writer_(ctx.participant.create_writer(bus::topics::kCommandAck)),
       mode_writer_(ctx.participant.create_writer(bus::topics::kModeState)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
@@ -114,8 +152,7 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       estimate_reader_(ctx.participant.create_reader(bus::topics::kStateEstimateMonitor)),
       wrench_reader_(ctx.participant.create_reader(bus::topics::kWrenchCommandMonitor)),
       currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrentsMonitor)),
-      calibration_reader_(ctx.participant.create_reader(bus::topics::kCalibrationResult)),
-      safety_reader_(ctx.participant.create_reader(bus::topics::kSafetyState)) {
+      calibration_reader_(ctx.participant.create_reader(bus::topics::kCalibrationResult)) {
   epoch_ = new_epoch();
   inputs_.loop_rate_hz = ctx.platform.control.loop_rate_hz;
   if (!(options.startup_grace_s >= 0.0) || !(options.mode_state_period_s > 0.0)) {
@@ -132,6 +169,9 @@ void HealthNode::take_health(std::uint64_t now_ns) {
   for (const auto& s : samples) {
     if (s.info.valid_data) {
       monitor_.on_health(s.data, now_ns);
+      if (listed(options_.fault_monitor.coil_reporters, s.data.component_name)) {
+        reporters_[s.data.component_name] = s.data;
+      }
     } else if (s.info.no_writers || s.info.disposed) {
       spdlog::warn("{}: {} lost its writer", name_, s.data.component_name);
       monitor_.on_liveliness_lost(s.data.component_name, now_ns);
@@ -164,42 +204,6 @@ void HealthNode::take_loop_streams(std::uint64_t now_ns) {
   for (const auto& r : results) calibration_.on_result(r);
 }
 
-void HealthNode::take_safety_state() {
-  std::vector<msg::SafetyState> states;
-  safety_reader_->take_data(states);
-  if (!states.empty()) inputs_.safety = states.back();
-}
-
-// Before the first ModeState (startup_survey.hpp): FDIR's events go out and
-// health says STARTING, and nothing else, until the survey decides. FDIR
-// judges as if clamped: its floating-only rule, a silent loop stream, would
-// report every stream not yet discovered as a lost component; the survey
-// judges the loop itself (heard or not) instead.
-bool HealthNode::survey(std::uint64_t now_ns) {
-  auto fdir = monitor_.assess(Mode::kLocked, now_ns);
-  for (auto& e : fdir.events) publish(std::move(e));
-  StartupEvidence evidence;
-  evidence.safety = inputs_.safety;
-  if (inputs_.wrench) evidence.control_mode = inputs_.wrench->mode;
-  evidence.loop_heard = fdir.loop_idle_reason.empty();
-  evidence.controllable = fdir.controllable;
-  evidence.fault = fdir.emergency_lock_reason;
-  if (inputs_.estimate && valid_estimate(*inputs_.estimate)) {
-    evidence.offset_m = inputs_.estimate->pose.head<3>().cwiseAbs().maxCoeff();
-  }
-  const auto finding = survey_.decide(evidence, now_ns);
-  if (!finding) {
-    health_.set_state(msg::ComponentState::kStarting, "learning the platform's state before the first ModeState");
-    health_.set_faults(evidence.loop_heard ? 0u : kFaultLoopNotHeard);
-    health_.tick(now_ns);
-    return false;
-  }
-  spdlog::log(finding->severity == msg::Severity::kInfo ? spdlog::level::info : spdlog::level::warn,
-              "{}: event {}: {}", name_, kStartFindingEvent, finding->text);
-  manager_.start_in(*finding, now_ns);
-  return true;
-}
-
 void HealthNode::take_commands(std::uint64_t now_ns) {
   std::vector<msg::ModeCommand> commands;
   command_reader_->take_data(commands, options_.intake.max_commands_per_step);
@@ -215,14 +219,12 @@ void HealthNode::take_commands(std::uint64_t now_ns) {
 void HealthNode::housekeeping(std::uint64_t now_ns) {
   take_health(now_ns);
   take_loop_streams(now_ns);
-  take_safety_state();
-  // Commands wait in their reader meanwhile (keep-all; stale ones are refused then).
-  if (!survey_.decided() && !survey(now_ns)) return;
   auto fdir = monitor_.assess(manager_.mode(), now_ns);
   manager_.set_coil_health(fdir.coil_health_mask, now_ns);
   if (fdir.emergency_lock_reason) publish(manager_.order_emergency_lock(*fdir.emergency_lock_reason, now_ns));
 
   inputs_.mode = manager_.mode();
+  inputs_.plant = select_plant_report(options_.fault_monitor.coil_reporters, reporters_);
   inputs_.calibration = calibration_.progress();
   inputs_.calibration_detail = calibration_.detail();
   publish(manager_.update(build_observation(inputs_, fdir), now_ns));

@@ -4,14 +4,12 @@
 // stamped with that call's time, so the logic sees one clock and needs no
 // lock; 10 ms of arrival-time resolution is far below every FDIR bound.
 //
-// Until the StartupSurvey has decided (startup_survey.hpp) it publishes no
-// ModeState and takes no command: it listens, and FDIR runs on what it hears.
-//
 // The pieces that decide something are DDS-free and tested alone:
-// build_observation, CalibrationRunTracker, StartupSurvey, CommandIntake
+// parse_plant_report, build_observation, CalibrationRunTracker, CommandIntake
 // (command_intake.hpp).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,7 +18,6 @@
 #include "mvip/health/command_intake.hpp"
 #include "mvip/health/fault_monitor.hpp"
 #include "mvip/health/mode_manager.hpp"
-#include "mvip/health/startup_survey.hpp"
 #include "mvip/runtime/health_reporter.hpp"
 #include "mvip/runtime/node.hpp"
 
@@ -30,6 +27,24 @@ namespace mvip::health {
 // 2 kHz loop streams (it refuses LEVITATE then). A ground tool waits for it
 // to clear instead of retrying LEVITATE.
 inline constexpr std::uint32_t kFaultLoopNotHeard = 1u << 0;
+
+// What a coil reporter (the plant, the coil drivers) says about the clamps
+// and the coil drivers in HealthStatus.detail, as whitespace-, comma- or
+// semicolon-separated tokens: "clamps=engaged|open", "coils=off|on", and the
+// plant simulator's own summary words "locked|free" (clamps) and "lift=1|0"
+// (floater free of the clamps). Unknown tokens are ignored; a field not
+// mentioned stays unknown.
+struct PlantReport {
+  std::optional<bool> clamps_engaged;
+  std::optional<bool> coils_off;
+  std::optional<bool> lifted_off;
+};
+PlantReport parse_plant_report(const std::string& detail);
+
+// The report of the first reporter in `reporters` (config order) that is past
+// COMPONENT_STARTING and states anything; empty if none does.
+PlantReport select_plant_report(const std::vector<std::string>& reporters,
+                                const std::map<std::string, msg::HealthStatus>& latest);
 
 // The run started by the current CALIBRATE: kRunning from the moment the mode
 // enters CALIBRATE; a CalibrationResult stamped after that start ends it
@@ -56,7 +71,7 @@ struct ObservationInputs {
   std::optional<msg::StateEstimate> estimate;
   std::optional<msg::WrenchCommand> wrench;
   std::optional<msg::CoilCurrents> currents;
-  std::optional<msg::SafetyState> safety;              // the plant's (or the drivers') latest
+  PlantReport plant;
   CalibrationProgress calibration = CalibrationProgress::kIdle;
   std::string calibration_detail;
 };
@@ -64,9 +79,11 @@ struct ObservationInputs {
 // PlatformObservation from the inputs and the FDIR assessment:
 //   estimate_valid: an estimate with all six PSD bits valid and finite values;
 //   platform_s: the estimate's sensor_seq / loop_rate_hz (with any estimate);
-//   clamped, coils_off, lifted_off: the SafetyState's clamps_engaged,
-//     !coils_energised and lifted_off, and nothing else (no SafetyState
-//     heard: none of them is confirmed, all false);
+//   clamped: the plant's "clamps=" if it says, else the mode (LOCKED, EMERGENCY_LOCKED);
+//   coils_off: the plant's "coils=" if it says, else every latest current exactly 0
+//     (no CoilCurrents heard: off);
+//   lifted_off: not clamped, in a floating mode, with a valid estimate, and
+//     the plant's "lift=" when it says;
 //   compensation_active: control's latest WrenchCommand was made in ISOLATE;
 //   controllable, fault_active, fault_reason: from the assessment.
 PlatformObservation build_observation(const ObservationInputs& in, const FdirAssessment& fdir);
@@ -78,9 +95,6 @@ struct HealthOptions {
   // start (plus its heartbeat timeout), so a slow boot does not emergency-lock.
   double startup_grace_s = 10.0;
   double mode_state_period_s = 1.0;  // ModeState republished at least this often
-  // The StartupSurvey's bound: no ModeState before SafetyState, control's
-  // mode and the loop are heard, or this long after start (docs/operations.md).
-  double startup_wait_s = 5.0;
   CommandIntakeConfig intake{};      // freshness, per-issuer ids and rate, rejection log
 };
 
@@ -96,8 +110,6 @@ class HealthNode : public runtime::Node {
   void take_health(std::uint64_t now_ns);
   void take_loop_streams(std::uint64_t now_ns);  // the 100 Hz monitor topics
   void take_commands(std::uint64_t now_ns);
-  void take_safety_state();
-  bool survey(std::uint64_t now_ns);  // true once the start is decided
   void publish(const std::vector<msg::CommandAck>& acks, bool log = true);
   void publish(msg::Event event);
   void publish_mode_state(std::uint64_t now_ns);
@@ -109,8 +121,8 @@ class HealthNode : public runtime::Node {
   FaultMonitor monitor_;
   CommandIntake intake_;
   CalibrationRunTracker calibration_;
-  StartupSurvey survey_;
   ObservationInputs inputs_;
+  std::map<std::string, msg::HealthStatus> reporters_;  // latest of each coil reporter
   int alive_health_writers_ = 0;
   std::uint64_t event_seq_ = 0;
   // ModeState numbering (docs/icd.md, "ModeState sequence"): the epoch is
@@ -146,7 +158,6 @@ class HealthNode : public runtime::Node {
   std::unique_ptr<bus::Reader<msg::WrenchCommand>> wrench_reader_;
   std::unique_ptr<bus::Reader<msg::CoilCurrents>> currents_reader_;
   std::unique_ptr<bus::Reader<msg::CalibrationResult>> calibration_reader_;
-  std::unique_ptr<bus::Reader<msg::SafetyState>> safety_reader_;
 };
 
 }  // namespace mvip::health

@@ -12,9 +12,6 @@ runtime::ComponentRegistration registration() {
             app.add_option("--startup-grace-s", opts->startup_grace_s,
                            "time after start before never-heard components count as lost (plus the heartbeat timeout)")
                 ->capture_default_str()->check(CLI::NonNegativeNumber);
-            app.add_option("--startup-wait-s", opts->startup_wait_s,
-                           "no ModeState before the plant's SafetyState, control and the loop are heard, or this long")
-                ->capture_default_str()->check(CLI::Range(0.1, 600.0));
             app.add_option("--mode-state-period-s", opts->mode_state_period_s, "ModeState republication period")
                 ->capture_default_str()->check(CLI::PositiveNumber);
             // Lock-step simulation: a stalled chain is a slow machine, not a

@@ -48,21 +48,6 @@ const char* yes_no(bool b) { return b ? "yes" : "no"; }
 ModeManager::ModeManager(ModeManagerConfig config, std::uint64_t start_ns)
     : config_(validated(config)), stamp_ns_(start_ns), settle_(config.settled) {}
 
-void ModeManager::start_in(const StartFinding& finding, std::uint64_t now_ns) {
-  const Mode m = finding.mode;
-  if (m != Mode::kLocked && m != Mode::kLocking && m != Mode::kEmergencyLocked) {
-    throw std::invalid_argument(std::string("ModeManager::start_in: a start in ") + msg::to_string(m) +
-                                " is not a safe start (LOCKED, LOCKING or EMERGENCY_LOCKED)");
-  }
-  emit(finding.severity, kStartFindingEvent, finding.text, now_ns);
-  // The manager's first published mode: no "mode LOCKED -> ..." event, since
-  // LOCKED was never said. An uncommanded LOCKING is bounded as after a failed LEVITATE.
-  mode_ = m;
-  if (m == Mode::kLocking) locking_deadline_ns_ = now_ns + static_cast<std::uint64_t>(config_.timeouts.lock_s * 1e9);
-  if (m == Mode::kEmergencyLocked) enter_emergency("at start: " + finding.reason, now_ns);
-  touch(now_ns);
-}
-
 std::vector<msg::CommandAck> ModeManager::update(const PlatformObservation& obs, std::uint64_t now_ns) {
   last_obs_ = obs;
   if (!obs.fault_active) fault_cleared_ = true;

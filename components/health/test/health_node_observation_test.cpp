@@ -1,17 +1,23 @@
 // The DDS-free decisions of the health process (src/health_node.hpp): the
-// PlatformObservation from the typed SafetyState, and calibration runs (the
-// command intake's own tests: command_intake_test.cpp; the start survey's:
-// startup_survey_test.cpp).
+// plant's clamp report, the PlatformObservation and calibration runs (the
+// command intake's own tests: command_intake_test.cpp).
 #include <gtest/gtest.h>
 
 #include "../src/health_node.hpp"
-#include "mode_test_support.hpp"
 
 namespace mvip::health {
 namespace {
 
 using msg::Mode;
-using test::safety;
+
+msg::HealthStatus reporter(const std::string& name, const std::string& detail,
+                           msg::ComponentState state = msg::ComponentState::kNominal) {
+  msg::HealthStatus s;
+  s.component_name = name;
+  s.state = state;
+  s.detail = detail;
+  return s;
+}
 
 msg::StateEstimate centred_estimate() {
   msg::StateEstimate e;
@@ -20,54 +26,91 @@ msg::StateEstimate centred_estimate() {
   return e;
 }
 
-TEST(Observation, WithoutASafetyStateNothingIsConfirmedWhateverTheModeAndTheCurrents) {
-  ObservationInputs in;
-  FdirAssessment fdir;
-  in.mode = Mode::kLocked;  // the mode says clamped, no current flows: neither is the hardware's word
-  in.currents = msg::CoilCurrents{};
-  auto o = build_observation(in, fdir);
-  EXPECT_FALSE(o.clamped);
-  EXPECT_FALSE(o.coils_off);
-  EXPECT_FALSE(o.lifted_off);
-  in.mode = Mode::kLevitate;
-  in.estimate = centred_estimate();
-  o = build_observation(in, fdir);
-  EXPECT_FALSE(o.lifted_off) << "a floating mode and a valid estimate are no lift-off";
+TEST(PlantReport, ReadsClampAndCoilTokensAndIgnoresTheRest) {
+  const auto r = parse_plant_report("nominal, clamps=engaged coils=off; t=3.2");
+  ASSERT_TRUE(r.clamps_engaged && r.coils_off);
+  EXPECT_TRUE(*r.clamps_engaged);
+  EXPECT_TRUE(*r.coils_off);
+  const auto open = parse_plant_report("clamps=open,coils=on");
+  EXPECT_FALSE(*open.clamps_engaged);
+  EXPECT_FALSE(*open.coils_off);
+  const auto sim = parse_plant_report("free lift=1 c=0 t=3.210 pose=1.00e-06,0.00e+00");  // plant simulator summary
+  EXPECT_FALSE(*sim.clamps_engaged);
+  EXPECT_TRUE(*sim.lifted_off);
+  EXPECT_FALSE(sim.coils_off.has_value());
+  const auto held = parse_plant_report("locked lift=0 c=0 t=0.000 pose=0");
+  EXPECT_TRUE(*held.clamps_engaged);
+  EXPECT_FALSE(*held.lifted_off);
+  const auto none = parse_plant_report("clamps engaged");  // not the token form
+  EXPECT_FALSE(none.clamps_engaged.has_value());
+  EXPECT_FALSE(none.coils_off.has_value());
 }
 
-TEST(Observation, ClampsCoilsAndLiftOffAreTheSafetyStatesAlone) {
+TEST(PlantReport, FirstListedReporterPastStartingThatSaysSomethingWins) {
+  const std::vector<std::string> order{"plant", "coil_drivers"};
+  std::map<std::string, msg::HealthStatus> latest;
+  latest["control"] = reporter("control", "clamps=engaged");  // not a reporter
+  EXPECT_FALSE(select_plant_report(order, latest).clamps_engaged.has_value());
+  latest["plant"] = reporter("plant", "clamps=engaged", msg::ComponentState::kStarting);
+  latest["coil_drivers"] = reporter("coil_drivers", "clamps=open");
+  EXPECT_FALSE(*select_plant_report(order, latest).clamps_engaged);  // plant still STARTING
+  latest["plant"].state = msg::ComponentState::kNominal;
+  EXPECT_TRUE(*select_plant_report(order, latest).clamps_engaged);
+}
+
+TEST(Observation, WithoutAPlantReportClampsFollowTheModeAndCoilsTheCurrents) {
+  ObservationInputs in;
+  FdirAssessment fdir;
+  in.mode = Mode::kLocked;
+  auto o = build_observation(in, fdir);
+  EXPECT_TRUE(o.clamped);
+  EXPECT_TRUE(o.coils_off);  // no CoilCurrents heard: nothing drives the coils
+  EXPECT_FALSE(o.lifted_off);
+  in.mode = Mode::kLevitate;
+  in.currents = msg::CoilCurrents{};
+  in.currents->current(6) = 1e-9;
+  in.estimate = centred_estimate();
+  o = build_observation(in, fdir);
+  EXPECT_FALSE(o.clamped);
+  EXPECT_FALSE(o.coils_off);
+  EXPECT_TRUE(o.lifted_off);
+  in.currents->current.setZero();
+  EXPECT_TRUE(build_observation(in, fdir).coils_off);
+}
+
+TEST(Observation, ThePlantReportOverridesTheModeInference) {
   ObservationInputs in;
   in.mode = Mode::kLocking;
   in.currents = msg::CoilCurrents{};
   in.currents->current.setConstant(0.3);  // allocation still drives them...
-  in.safety = safety(true, false, false);  // ...but the drivers are cut
-  auto o = build_observation(in, FdirAssessment{});
+  in.plant = parse_plant_report("clamps=engaged coils=off");  // ...but the drivers are cut
+  const auto o = build_observation(in, FdirAssessment{});
   EXPECT_TRUE(o.clamped);
   EXPECT_TRUE(o.coils_off);
-  EXPECT_FALSE(o.lifted_off);
-  in.mode = Mode::kLocked;
-  in.currents->current.setZero();
-  in.safety = safety(false, true, true);  // the mode says clamped: the hardware says floating
-  o = build_observation(in, FdirAssessment{});
-  EXPECT_FALSE(o.clamped);
-  EXPECT_FALSE(o.coils_off);
-  EXPECT_TRUE(o.lifted_off);
-  in.safety = safety(false, true, false);  // released, but still resting on a stop
-  EXPECT_FALSE(build_observation(in, FdirAssessment{}).lifted_off);
-  in.safety = safety(true, false, true);  // inconsistent: a clamped floater is not lifted off
-  EXPECT_FALSE(build_observation(in, FdirAssessment{}).lifted_off);
+  in.mode = Mode::kLevitate;
+  in.estimate = centred_estimate();
+  EXPECT_FALSE(build_observation(in, FdirAssessment{}).lifted_off);  // still clamped
 }
 
-TEST(Observation, AValidEstimateNeedsAllSixPsdChannels) {
+TEST(Observation, LiftedOffNeedsAValidEstimateAndAFloatingMode) {
   ObservationInputs in;
+  in.mode = Mode::kLevitate;
+  in.plant.clamps_engaged = false;
   in.estimate = centred_estimate();
   in.estimate->valid_mask = 0x01DF;  // one PSD channel invalid
-  EXPECT_FALSE(build_observation(in, FdirAssessment{}).estimate_valid);
+  auto o = build_observation(in, FdirAssessment{});
+  EXPECT_FALSE(o.estimate_valid);
+  EXPECT_FALSE(o.lifted_off);
   in.estimate->valid_mask = 0x3F;
   in.estimate->pose(0) = 2e-5;
-  const auto o = build_observation(in, FdirAssessment{});
-  EXPECT_TRUE(o.estimate_valid);
+  o = build_observation(in, FdirAssessment{});
+  EXPECT_TRUE(o.lifted_off);
   EXPECT_EQ(o.pose(0), 2e-5);
+  in.plant.lifted_off = false;  // released, but still resting on the clamps
+  EXPECT_FALSE(build_observation(in, FdirAssessment{}).lifted_off);
+  in.plant.lifted_off.reset();
+  in.mode = Mode::kLocked;  // clamps reported open but the mode does not float
+  EXPECT_FALSE(build_observation(in, FdirAssessment{}).lifted_off);
 }
 
 TEST(Observation, ThePlatformsClockIsTheEstimatesFrameCount) {
@@ -139,7 +182,7 @@ msg::ModeCommand command(std::uint64_t id, Mode requested) {
 }
 
 // The helpers drive the real mode manager through lift-off and lock.
-TEST(Observation, SafetyStatesCarryLevitateAndLockToCompletion) {
+TEST(Observation, PlantReportsCarryLevitateAndLockToCompletion) {
   ModeManager manager;
   CommandIntake intake;
   ObservationInputs in;
@@ -148,7 +191,7 @@ TEST(Observation, SafetyStatesCarryLevitateAndLockToCompletion) {
   manager.update(build_observation(in, fdir), t);
   ASSERT_EQ(intake.handle(manager, command(1, Mode::kLevitate), t).acks.size(), 2u);
   in.estimate = centred_estimate();
-  in.safety = safety(false, true, true);
+  in.plant = parse_plant_report("clamps=open coils=on");
   std::vector<msg::CommandAck> acks;
   for (; t <= 5'000'000'000ull && acks.empty(); t += 10'000'000ull) {  // 3 s lift-off following, 0.5 s hold
     in.estimate->sensor_seq = t / 500'000;  // the platform in real time, 2 kHz frames
@@ -159,7 +202,7 @@ TEST(Observation, SafetyStatesCarryLevitateAndLockToCompletion) {
   EXPECT_EQ(acks[0].stage, msg::AckStage::kCompleted);
   ASSERT_EQ(intake.handle(manager, command(2, Mode::kLocked), t).acks.size(), 2u);
   EXPECT_EQ(manager.mode(), Mode::kLocking);
-  in.safety = safety(true, false, false);
+  in.plant = parse_plant_report("clamps=engaged coils=off");
   in.mode = manager.mode();
   acks = manager.update(build_observation(in, fdir), t + 10'000'000ull);
   ASSERT_EQ(acks.size(), 1u);

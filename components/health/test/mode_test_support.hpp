@@ -36,15 +36,6 @@ inline msg::ModeCommand ack_fault(std::uint64_t id) {
   return c;
 }
 
-// What the plant (or the clamp and coil drivers) says in its SafetyState.
-inline msg::SafetyState safety(bool clamped, bool coils_on, bool lifted_off) {
-  msg::SafetyState s;
-  s.clamps_engaged = clamped;
-  s.coils_energised = coils_on;
-  s.lifted_off = lifted_off;
-  return s;
-}
-
 // Lifted off, coils driven, valid estimate, at x = x_m (else centred).
 inline PlatformObservation floating(double x_m = 0.0) {
   PlatformObservation o;

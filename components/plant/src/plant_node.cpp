@@ -15,7 +15,6 @@ namespace mvip::plant {
 namespace {
 
 constexpr std::uint64_t kTruthPeriodNs = 100'000'000;  // 10 Hz ground-truth summary
-constexpr std::uint64_t kSafetyPeriodNs = 100'000'000;  // SafetyState at 10 Hz besides every change
 constexpr std::size_t kMaxTake = 64;
 
 // Thrown out of a blocking PacerIo call when the node stops.
@@ -68,22 +67,11 @@ class PlantNode::BusIo final : public PacerIo {
     return newest;
   }
 
-  // The newest ModeState's mode; after a silence, the clamp driver's own
-  // fallback (runtime::SupervisorWatch), applied once.
   std::optional<msg::Mode> take_mode() override {
-    const std::uint64_t now = now_ns();
-    auto& watch = node_.supervisor_;
-    if (const auto* state = node_.mode_input_.take()) {
-      watch.heard(*state, now);
-      node_.sim_.set_supervisor_lost(false);
-      node_.mode_ = state->mode;
-      return state->mode;
-    }
-    const auto fallback = watch.check(now);
-    if (!fallback) return std::nullopt;
-    node_.sim_.set_supervisor_lost(true, watch.silence_ms());
-    node_.mode_ = fallback->mode;
-    return fallback->mode;
+    const auto* state = node_.mode_input_.take();
+    if (!state) return std::nullopt;
+    node_.mode_ = state->mode;
+    return state->mode;
   }
 
   void wait_for_currents(std::uint64_t deadline_ns) override {
@@ -105,11 +93,9 @@ PlantNode::PlantNode(const runtime::NodeContext& ctx, const PlantOptions& option
       outcome_(outcome),
       sim_(ctx.platform, options.simulator_config()),
       pacer_(make_pacer(options.pacing, runtime::loop_period_ns(ctx.platform), options.lockstep_config())),
-      supervisor_(runtime::SupervisorWatchConfig{options.supervisor_silence_ms}),
       status_(LoopStatus{sim_.status(), msg::Mode::kLocked, false}),
       frame_writer_(ctx.participant.create_writer(bus::topics::kSensorFrame)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
-      safety_writer_(ctx.participant.create_writer(bus::topics::kSafetyState)),
       report_(ctx.participant, ctx.instance_name, runtime::loop_period_ns(ctx.platform)),
       mode_input_(ctx.participant, bus::topics::kModeState),
       currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrents)) {
@@ -183,17 +169,6 @@ void PlantNode::publish_events(std::uint64_t now_ns) {
   }
 }
 
-// On every change of a fact (seen at housekeeping's rate) and at 10 Hz, so
-// that the mode manager and a late reader always have the current one.
-void PlantNode::publish_safety_state(const PlantStatus& plant, std::uint64_t now_ns) {
-  msg::SafetyState state = safety_state(plant);
-  if (last_safety_ && state == *last_safety_ && now_ns - last_safety_ns_ < kSafetyPeriodNs) return;
-  last_safety_ = state;
-  last_safety_ns_ = now_ns;
-  state.stamp_ns = now_ns;
-  safety_writer_->write(state);
-}
-
 void PlantNode::housekeeping(std::uint64_t now_ns) {
   const LoopStatus& s = status_.latest();
   std::optional<std::string> error;
@@ -202,7 +177,6 @@ void PlantNode::housekeeping(std::uint64_t now_ns) {
     error = error_;
   }
   publish_events(now_ns);
-  publish_safety_state(s.plant, now_ns);
   if (now_ns - last_truth_ns_ >= kTruthPeriodNs) {
     truth_detail_ = summary(s.plant);
     last_truth_ns_ = now_ns;

@@ -41,9 +41,6 @@ void PlantOptions::add_to(CLI::App& app) {
       ->check(checked_by([](const std::string& s) { parse_fault_spec(s); }, "FAULT"));
   app.add_option("--watchdog-ms", watchdog_ms, "coil driver watchdog: no currents this long while levitated trips it")
       ->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--supervisor-silence-ms", supervisor_silence_ms,
-                 "clamp driver: no ModeState this long after the first one: lock by itself at the centre under control")
-      ->capture_default_str()->check(CLI::Range(1.0, 600000.0));
   app.add_option("--seed", seed, "sensor noise seed")->capture_default_str();
   app.add_option("--lockstep-resend-ms", resend_ms, "lock-step: resend an unanswered frame after")
       ->capture_default_str()->check(CLI::PositiveNumber);

@@ -33,20 +33,10 @@ std::vector<ScheduledFault> sorted(std::vector<ScheduledFault> faults) {
 std::string summary(const PlantStatus& s) {
   const core::Vec6 p = s.relative.as_vector();
   char buf[msg::kDetailMax + 1];
-  std::snprintf(buf, sizeof buf, "truth t=%.3f s, %llu contacts, pose %.2e %.2e %.2e %.2e %.2e %.2e", s.time_s,
-                static_cast<unsigned long long>(s.contacts), p[0], p[1], p[2], p[3], p[4], p[5]);
+  std::snprintf(buf, sizeof buf, "%s lift=%d c=%llu t=%.3f pose=%.2e,%.2e,%.2e,%.2e,%.2e,%.2e",
+                s.locked ? "locked" : "free", s.lifted_off ? 1 : 0,
+                static_cast<unsigned long long>(s.contacts), s.time_s, p[0], p[1], p[2], p[3], p[4], p[5]);
   return buf;  // snprintf truncates at kDetailMax
-}
-
-msg::SafetyState safety_state(const PlantStatus& s) {
-  msg::SafetyState out;
-  out.clamps_engaged = s.locked;
-  out.coils_energised = s.coils_energised;
-  out.lifted_off = s.lifted_off;
-  out.contact = s.contact;
-  out.contact_count = s.contacts;
-  out.supervisor_lost = s.supervisor_lost;
-  return out;
 }
 
 PlantSimulator::PlantSimulator(const core::PlatformConfig& platform, const PlantSimulatorConfig& config)
@@ -78,7 +68,6 @@ msg::SensorFrame PlantSimulator::next_frame() {
   ++frames_;
   check_watchdog();
   if (capturing_ && !locked_) capture_if_held(model_.state());
-  if (coils_held_off()) cut_coils();
   const core::PlantState truth = model_.state();
   collect_contacts();
   const core::SensorSample sample = sensors_.sample(truth);
@@ -95,14 +84,7 @@ msg::SensorFrame PlantSimulator::next_frame() {
 void PlantSimulator::apply(const msg::CoilCurrents& currents) {
   if (!currents.current.allFinite()) throw std::invalid_argument("plant: CoilCurrents.current is not finite");
   last_command_frame_ = frames_;
-  if (coils_held_off()) return;
-  model_.set_currents(currents.current);
-  coils_driven_ = !currents.current.isZero(0.0);
-}
-
-void PlantSimulator::cut_coils() {
-  model_.set_currents(core::Vec8::Zero());
-  coils_driven_ = false;
+  if (!watchdog_tripped_) model_.set_currents(currents.current);
 }
 
 void PlantSimulator::capture_if_held(const core::PlantState& truth) {
@@ -113,23 +95,7 @@ void PlantSimulator::capture_if_held(const core::PlantState& truth) {
                       v.head<3>().cwiseAbs().maxCoeff() <= capture_.velocity_mps &&
                       v.tail<3>().cwiseAbs().maxCoeff() <= capture_.rate_radps;
   inside_frames_ = inside ? inside_frames_ + 1 : 0;
-  if (inside_frames_ <= dwell_frames_) return;
-  engage_lock();
-  if (supervisor_lost_) {
-    raise(msg::Severity::kInfo, kEventDriverClamped,
-          "clamp driver: clamps closed at the centre without a mode manager; coils off");
-  }
-}
-
-void PlantSimulator::set_supervisor_lost(bool lost, double silence_ms) {
-  if (lost && !supervisor_lost_) {
-    char text[160];
-    std::snprintf(text, sizeof text, "clamp driver: no ModeState for %.0f ms: %s", silence_ms,
-                  locked_ ? "clamps kept engaged, coils off"
-                          : "locking by itself, the clamps close once control has the floater centred");
-    raise(msg::Severity::kWarning, kEventSupervisorLost, text);
-  }
-  supervisor_lost_ = lost;
+  if (inside_frames_ > dwell_frames_) engage_lock();
 }
 
 void PlantSimulator::set_mode(msg::Mode mode) {
@@ -168,7 +134,7 @@ void PlantSimulator::check_watchdog() {
   if (watchdog_tripped_ || locked_) return;
   if (frames_ - last_command_frame_ < watchdog_frames_) return;
   watchdog_tripped_ = true;
-  cut_coils();
+  model_.set_currents(core::Vec8::Zero());
   engage_lock();
   char text[96];
   std::snprintf(text, sizeof text, "watchdog: no coil currents for %.1f ms while levitated; coils off, lock engaged",
@@ -208,9 +174,6 @@ PlantStatus PlantSimulator::status() const {
   st.frames = frames_;
   st.locked = s.locked;
   st.lifted_off = !s.locked && s.in_contact.none();
-  st.contact = s.in_contact.any();
-  st.coils_energised = coils_driven_;
-  st.supervisor_lost = supervisor_lost_;
   st.watchdog_tripped = watchdog_tripped_;
   st.contacts = contacts_;
   st.coil_health_mask = static_cast<std::uint8_t>(coil_health_.to_ulong());

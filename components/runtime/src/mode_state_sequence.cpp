@@ -3,11 +3,7 @@
 namespace mvip::runtime {
 
 namespace {
-// Modes that never release the clamps: LOCKED and EMERGENCY_LOCKED hold them,
-// LOCKING keeps them as they are (and closes them, centred, on a floater).
-bool keeps_clamps(msg::Mode m) {
-  return m == msg::Mode::kLocked || m == msg::Mode::kEmergencyLocked || m == msg::Mode::kLocking;
-}
+bool clamped(msg::Mode m) { return m == msg::Mode::kLocked || m == msg::Mode::kEmergencyLocked; }
 }  // namespace
 
 ModeStateSequence::Verdict ModeStateSequence::judge(const msg::ModeState& s) {
@@ -18,7 +14,7 @@ ModeStateSequence::Verdict ModeStateSequence::judge(const msg::ModeState& s) {
   } else if (s.epoch < epoch_) {
     return refuse(Verdict::kStaleEpoch);
   } else if (s.epoch > epoch_) {
-    if (!keeps_clamps(s.mode)) return refuse(Verdict::kUnclampedRestart);
+    if (!clamped(s.mode)) return refuse(Verdict::kUnclampedRestart);
     verdict = Verdict::kFollowed;
   } else if (s.seq <= seq_) {
     return refuse(Verdict::kOutOfSequence);
@@ -40,7 +36,7 @@ std::string ModeStateSequence::describe(Verdict v, const msg::ModeState& s) cons
     case Verdict::kStaleEpoch:
       return sample + " refused: older than the followed manager's epoch " + std::to_string(epoch_);
     case Verdict::kUnclampedRestart:
-      return sample + " refused: a restarted mode manager is followed from its first LOCKED, LOCKING or EMERGENCY_LOCKED state";
+      return sample + " refused: a restarted mode manager is followed from its first LOCKED or EMERGENCY_LOCKED state";
   }
   return sample;
 }

@@ -1,6 +1,6 @@
 // ModeStateSequence and LogBudget: which ModeState a consumer applies (only
-// the followed manager's, in sequence; a restarted manager from a state
-// that keeps the clamps) and the log budget every flood-exposed log line goes through.
+// the followed manager's, in sequence; a restarted manager from a clamped
+// state) and the log budget every flood-exposed log line goes through.
 #include <gtest/gtest.h>
 
 #include "mvip/runtime/log_budget.hpp"
@@ -39,25 +39,21 @@ TEST(ModeStateSequence, EpochZeroIsNoManagersAndIsRefused) {
   EXPECT_EQ(q.judge(state(0, 99)), V::kNoEpoch);
 }
 
-TEST(ModeStateSequence, ARestartedManagerIsFollowedFromItsFirstStateThatKeepsTheClamps) {
+TEST(ModeStateSequence, ARestartedManagerIsFollowedFromItsFirstClampedState) {
   ModeStateSequence q;
   ASSERT_EQ(q.judge(state(10, 50, Mode::kIsolate)), V::kFollowed);
-  // A new epoch that starts floating is not followed...
+  // A new epoch that does not start clamped is not followed...
   EXPECT_EQ(q.judge(state(20, 1, Mode::kLevitate)), V::kUnclampedRestart);
-  EXPECT_EQ(q.judge(state(20, 1, Mode::kIsolate)), V::kUnclampedRestart);
-  EXPECT_EQ(q.judge(state(20, 1, Mode::kCalibrate)), V::kUnclampedRestart);
   EXPECT_EQ(q.epoch(), 10u);
   // ... its first LOCKED is, with its own seq from then on.
   EXPECT_EQ(q.judge(state(20, 2, Mode::kLocked)), V::kFollowed);
   EXPECT_EQ(q.judge(state(20, 3, Mode::kLevitate)), V::kApplied);
-  // EMERGENCY_LOCKED starts a new epoch too, and so does LOCKING: a manager
-  // restarted over a floating platform brings it to a centred lock.
+  // EMERGENCY_LOCKED starts a new epoch too.
   EXPECT_EQ(q.judge(state(30, 1, Mode::kEmergencyLocked)), V::kFollowed);
-  EXPECT_EQ(q.judge(state(40, 1, Mode::kLocking)), V::kFollowed);
   // The replaced managers' samples are stale, whatever their seq.
   EXPECT_EQ(q.judge(state(20, 1000, Mode::kLocked)), V::kStaleEpoch);
   EXPECT_EQ(q.judge(state(10, 51, Mode::kIsolate)), V::kStaleEpoch);
-  EXPECT_EQ(q.epoch(), 40u);
+  EXPECT_EQ(q.epoch(), 30u);
 }
 
 TEST(ModeStateSequence, DescribesARefusalWithWhatItFollows) {

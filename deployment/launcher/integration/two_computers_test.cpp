@@ -7,8 +7,7 @@
 // (A loses its mode manager) locks both sides: health on B orders
 // EMERGENCY_LOCKED (its Event and ModeState, read after replugging: a new
 // participant cannot bind to a cable-less interface), control on A stops
-// flying unsupervised and returns the floater to the centre for the plant's
-// clamp driver to lock it there (SupervisorWatch: LOCKING).
+// flying unsupervised (SupervisorWatch).
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -164,7 +163,7 @@ TEST(TwoComputers, LoopClosesAcrossComputersAndEachLinkCutEndsSafely) {
   json control;
   ASSERT_TRUE(eventually([&] {
     control = component(ground.status(), "control");
-    return control.is_object() && control["mode"] == "LOCKING";
+    return control.is_object() && control["mode"] == "EMERGENCY_LOCKED";
   }, 20s)) << "control on A flies on without its mode manager\n" << control.dump(2) << logs();
   const double a_locked_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - b_cut_at).count();
   EXPECT_EQ(control["state"], "DEGRADED");
@@ -185,7 +184,7 @@ TEST(TwoComputers, LoopClosesAcrossComputersAndEachLinkCutEndsSafely) {
   }, 20s);  // transient local: a fresh console gets it once it has matched health's writer
   const auto lock_at = events.output.find("emergency lock: ");
   EXPECT_NE(lock_at, std::string::npos) << "no emergency lock event from health\n" << events.output;
-  std::printf("  B's cable cut: control on A LOCKING (seen from ground) %.1f s after the cut; after replug"
+  std::printf("  B's cable cut: control on A EMERGENCY_LOCKED (seen from ground) %.1f s after the cut; after replug"
               " ModeState %s, control %s; health: %s\n", a_locked_s, mode_of(back).c_str(),
               component(back, "control").value("state", "-").c_str(),
               lock_at == std::string::npos ? "-" : events.output.substr(lock_at, events.output.find('\n', lock_at) - lock_at).c_str());

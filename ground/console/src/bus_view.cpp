@@ -11,8 +11,7 @@ BusView::BusView(bus::Participant& p)
       health_(p, bus::topics::kHealthStatus),
       acks_(p, bus::topics::kCommandAck),
       events_(p, bus::topics::kEvent),
-      telemetry_(p, bus::topics::kPlatformTelemetry),
-      safety_(p, bus::topics::kSafetyState) {}
+      telemetry_(p, bus::topics::kPlatformTelemetry) {}
 
 void BusView::poll(ConsoleState& state, std::uint64_t now_ns) {
   for (const auto& s : mode_.drain()) {
@@ -34,9 +33,6 @@ void BusView::poll(ConsoleState& state, std::uint64_t now_ns) {
   }
   for (const auto& s : telemetry_.drain()) {
     if (s.info.valid_data) state.on_telemetry(s.data, now_ns);
-  }
-  for (const auto& s : safety_.drain()) {
-    if (s.info.valid_data) state.on_safety(s.data);
   }
 }
 

@@ -109,7 +109,6 @@ std::string format_status(const ConsoleState& state, std::uint64_t now_ns) {
   } else {
     out += "mode         unknown (no ModeState heard: is mvip-health running?)\n";
   }
-  out += "safety       " + (state.safety() ? msg::describe(*state.safety()) : std::string("unknown (no SafetyState heard)")) + "\n";
   out += fmt::format("\ncomponents ({})\n  {:<12} {:<9} {:>8} {:>7} {:>7} {:>11}  {:<32}  {}\n",
                      state.components().size(), "name", "state", "heard", "beat", "cpu", "loop/cb/rej", "detail", "loop");
   for (const auto& [name, heard] : state.components()) out += format_component(heard, now_ns);
@@ -131,12 +130,6 @@ nlohmann::json status_json(const ConsoleState& state, std::uint64_t now_ns) {
                  {"commands", {{"received", m->commands_received}, {"accepted", m->commands_accepted},
                                {"rejected", m->commands_rejected}, {"rate_limited", m->commands_rate_limited},
                                {"stale", m->commands_stale}, {"duplicate", m->commands_duplicate}}}};
-  }
-  j["safety"] = nullptr;
-  if (const auto& s = state.safety()) {
-    j["safety"] = {{"clamps_engaged", s->clamps_engaged}, {"coils_energised", s->coils_energised},
-                   {"lifted_off", s->lifted_off},         {"contact", s->contact},
-                   {"contact_count", s->contact_count},   {"supervisor_lost", s->supervisor_lost}};
   }
   j["components"] = nlohmann::json::array();
   for (const auto& [name, h] : state.components()) {

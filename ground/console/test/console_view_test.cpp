@@ -206,24 +206,6 @@ TEST(StatusView, ShowsEachProcessSurvivedFailures) {
 TEST(StatusView, WithoutModeStateTheScreenSaysSo) {
   EXPECT_NE(format_status(ConsoleState{}, 0).find("no ModeState heard"), std::string::npos);
   EXPECT_TRUE(status_json(ConsoleState{}, 0)["mode"].is_null());
-  EXPECT_NE(format_status(ConsoleState{}, 0).find("safety       unknown (no SafetyState heard)"), std::string::npos);
-  EXPECT_TRUE(status_json(ConsoleState{}, 0)["safety"].is_null());
-}
-
-TEST(StatusView, ShowsWhatTheClampsAndCoilsReallyDo) {
-  ConsoleState s;
-  msg::SafetyState safety;
-  safety.clamps_engaged = true;
-  safety.contact_count = 2;
-  safety.supervisor_lost = true;
-  s.on_safety(safety);
-  const auto text = format_status(s, 0);
-  EXPECT_NE(text.find("safety       clamps engaged, coils off, lifted off no, contact no (2 so far), clamp driver "
-                      "unsupervised"), std::string::npos) << text;
-  const auto j = status_json(s, 0);
-  EXPECT_EQ(j["safety"]["clamps_engaged"], true);
-  EXPECT_EQ(j["safety"]["contact_count"], 2);
-  EXPECT_EQ(j["safety"]["supervisor_lost"], true);
 }
 
 TEST(WatchView, FlaggedRowsCarryTheirMarker) {

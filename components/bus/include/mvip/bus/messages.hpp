@@ -273,19 +273,6 @@ struct CalibrationResult {  // calibration.idl
   F(run_id) F(stamp_ns) F(converged) F(rectification) F(coupling) F(actuator_coefficients) \
   F(convergence) F(residual_history)
 
-struct SafetyState {  // safety_state.idl
-  std::uint64_t stamp_ns = 0;
-  bool clamps_engaged = true;
-  bool coils_energised = false;
-  bool lifted_off = false;
-  bool contact = false;
-  std::uint64_t contact_count = 0;
-  bool supervisor_lost = false;
-  bool operator==(const SafetyState&) const = default;
-};
-#define MVIP_SAFETY_STATE_FIELDS(F) \
-  F(stamp_ns) F(clamps_engaged) F(coils_energised) F(lifted_off) F(contact) F(contact_count) F(supervisor_lost)
-
 // Every top-level message: X(C++ and IDL type name, its field list).
 // Nested structs (LoopStatistics) are listed in MVIP_NESTED_TYPES.
 #define MVIP_MESSAGE_TYPES(X)                                                       \
@@ -299,8 +286,7 @@ struct SafetyState {  // safety_state.idl
   X(ModeState, MVIP_MODE_STATE_FIELDS)                                              \
   X(PlatformTelemetry, MVIP_PLATFORM_TELEMETRY_FIELDS)                              \
   X(Event, MVIP_EVENT_FIELDS)                                                       \
-  X(CalibrationResult, MVIP_CALIBRATION_RESULT_FIELDS)                              \
-  X(SafetyState, MVIP_SAFETY_STATE_FIELDS)
+  X(CalibrationResult, MVIP_CALIBRATION_RESULT_FIELDS)
 #define MVIP_NESTED_TYPES(X) X(LoopStatistics, MVIP_LOOP_STATISTICS_FIELDS)
 
 // Messages whose enum fields travel as unsigned long (mode.idl): a value
@@ -319,9 +305,5 @@ const char* to_string(ComponentState s);
 const char* to_string(AckStage s);
 const char* to_string(Severity s);
 const char* to_string(CommandKind k);
-// "clamps engaged, coils off, lifted off no, contact no (0 so far)" and, when
-// set, ", clamp driver unsupervised": the one wording of a SafetyState for
-// people (health's event 110, the console's status).
-std::string describe(const SafetyState& s);
 
 }  // namespace mvip::msg

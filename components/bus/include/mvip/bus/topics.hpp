@@ -34,7 +34,6 @@ inline constexpr Topic<msg::ModeState> kModeState{{"mvip/mode_state", "mvip::Mod
 inline constexpr Topic<msg::PlatformTelemetry> kPlatformTelemetry{{"mvip/platform_telemetry", "mvip::PlatformTelemetry", QosProfile::kTelemetry}};
 inline constexpr Topic<msg::Event> kEvent{{"mvip/event", "mvip::Event", QosProfile::kEvent}};
 inline constexpr Topic<msg::CalibrationResult> kCalibrationResult{{"mvip/calibration_result", "mvip::CalibrationResult", QosProfile::kCommandStatus}};
-inline constexpr Topic<msg::SafetyState> kSafetyState{{"mvip/safety_state", "mvip::SafetyState", QosProfile::kCommandStatus}};
 
 // 100 Hz decimations of the loop outputs (every 20th sample, written by the
 // loop component off its loop thread): what health's FDIR and the ground
@@ -45,10 +44,10 @@ inline constexpr Topic<msg::WrenchCommand> kWrenchCommandMonitor{{"mvip/monitor/
 inline constexpr Topic<msg::CoilCurrents> kCoilCurrentsMonitor{{"mvip/monitor/coil_currents", "mvip::CoilCurrents", QosProfile::kMonitor}};
 
 // For tools that handle every topic (recorder, replay, interop tests).
-inline constexpr std::array<TopicSpec, 12> kAll{
+inline constexpr std::array<TopicSpec, 11> kAll{
     kSensorFrame.spec,   kStateEstimate.spec, kWrenchCommand.spec,      kCoilCurrents.spec,
     kHealthStatus.spec,  kModeCommand.spec,   kCommandAck.spec,         kModeState.spec,
-    kPlatformTelemetry.spec, kEvent.spec,     kCalibrationResult.spec,  kSafetyState.spec};
+    kPlatformTelemetry.spec, kEvent.spec,     kCalibrationResult.spec};
 }  // namespace topics
 
 }  // namespace mvip::bus
@@ -58,4 +57,4 @@ inline constexpr std::array<TopicSpec, 12> kAll{
 #define MVIP_TOPIC_LIST(X)                                                              \
   X(kSensorFrame) X(kStateEstimate) X(kWrenchCommand) X(kCoilCurrents) X(kHealthStatus) \
   X(kModeCommand) X(kCommandAck) X(kModeState) X(kPlatformTelemetry) X(kEvent)          \
-  X(kCalibrationResult) X(kSafetyState)
+  X(kCalibrationResult)

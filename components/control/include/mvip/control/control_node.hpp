@@ -11,18 +11,18 @@
 #include <string>
 
 #include "mvip/control/control_law.hpp"
+#include "mvip/control/supervisor_watch.hpp"
 #include "mvip/runtime/hand_off.hpp"
 #include "mvip/runtime/latest_input.hpp"
 #include "mvip/runtime/latest_value.hpp"
 #include "mvip/runtime/loop_runner.hpp"
-#include "mvip/runtime/supervisor_watch.hpp"
 
 namespace mvip::control {
 
 class ControlNode : public runtime::Node, private runtime::LoopStage<msg::StateEstimate, msg::WrenchCommand> {
  public:
   ControlNode(const runtime::NodeContext& context, const ControlLawConfig& config = {},
-              const runtime::SupervisorWatchConfig& supervisor = {});
+              const SupervisorWatchConfig& supervisor = {});
 
   const std::string& name() const override { return name_; }
   void housekeeping(std::uint64_t now_ns) override { loop_.housekeeping(now_ns); }
@@ -31,7 +31,7 @@ class ControlNode : public runtime::Node, private runtime::LoopStage<msg::StateE
  private:
   struct Status {
     ControlLaw law;
-    runtime::SupervisorWatch supervisor;
+    SupervisorWatch supervisor;
   };
   struct CalibrationOutcome {
     std::uint64_t run_id = 0;
@@ -47,7 +47,7 @@ class ControlNode : public runtime::Node, private runtime::LoopStage<msg::StateE
 
   std::string name_;
   ControlLaw law_;               // loop thread
-  runtime::SupervisorWatch supervisor_;   // loop thread: no ModeState for a while -> LOCKING (or stays clamped)
+  SupervisorWatch supervisor_;   // loop thread: no ModeState for a while -> EMERGENCY_LOCKED
   msg::PlatformTelemetry telemetry_;  // loop thread scratch
   runtime::LatestValue<Status> status_;
   runtime::SpscRing<CalibrationOutcome, 8> calibration_outcomes_;

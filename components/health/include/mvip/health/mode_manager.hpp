@@ -17,7 +17,6 @@
 #include "mvip/health/mode_manager_config.hpp"
 #include "mvip/health/platform_observation.hpp"
 #include "mvip/health/settle_tracker.hpp"
-#include "mvip/health/startup_survey.hpp"
 
 namespace mvip::health {
 
@@ -28,13 +27,6 @@ class ModeManager {
  public:
   // Starts LOCKED. Throws std::invalid_argument naming a bad config field.
   explicit ModeManager(ModeManagerConfig config = {}, std::uint64_t start_ns = 0);
-
-  // A StartupSurvey's finding, before any other call: queues event 110 with
-  // its text and enters its mode: LOCKED as it is, LOCKING as an uncommanded
-  // controlled lock (its deadline timeouts.lock_s, then EMERGENCY_LOCKED),
-  // EMERGENCY_LOCKED with the finding's reason (event 400; ack-fault leaves
-  // it). Throws std::invalid_argument for any other mode.
-  void start_in(const StartFinding& finding, std::uint64_t now_ns);
 
   // One ModeCommand: [ACCEPTED, EXECUTING (, COMPLETED|FAILED)], possibly
   // preceded by the FAILED ack of a command a LOCK preempts, or [REJECTED]
@@ -65,7 +57,7 @@ class ModeManager {
   msg::Mode mode() const { return mode_; }
   // When the executing command (or an uncommanded LOCKING) times out.
   std::optional<std::uint64_t> deadline_ns() const;
-  // Events since the last call (code 100 mode changed, 110 start finding, 400 emergency lock).
+  // Events since the last call (code 100 mode changed, 400 emergency lock).
   std::vector<msg::Event> take_events();
 
  private:

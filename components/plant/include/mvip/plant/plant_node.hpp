@@ -3,13 +3,11 @@
 // publishing mvip/sensor_frame. Real time: absolute clock_nanosleep at
 // 2 kHz. Lock-step: each frame waits (Reader::wait) for its CoilCurrents.
 // The loop thread takes the currents from their reader itself and the
-// newest ModeState from a wait-free mailbox, and watches for its silence
-// (the clamp driver's SupervisorWatch: LOCKING by itself, centred, after
-// --supervisor-silence-ms); it hands the simulator's status (LatestValue)
-// and events (lock-free ring) to housekeeping (main thread), which publishes
-// events, SafetyState (on change and at 10 Hz), and HealthStatus with the
-// coil mask, fault bits, loop statistics and a 10 Hz ground-truth summary in
-// the detail. The simulator is touched only by the loop thread.
+// newest ModeState from a wait-free mailbox; it hands the simulator's
+// status (LatestValue) and events (lock-free ring) to housekeeping (main
+// thread), which publishes events, and HealthStatus with the coil mask,
+// fault bits, loop statistics and a 10 Hz ground-truth summary in the
+// detail. The simulator is touched only by the loop thread.
 #pragma once
 
 #include <atomic>
@@ -28,7 +26,6 @@
 #include "mvip/runtime/loop_thread.hpp"
 #include "mvip/runtime/node.hpp"
 #include "mvip/runtime/spsc_ring.hpp"
-#include "mvip/runtime/supervisor_watch.hpp"
 
 namespace mvip::plant {
 
@@ -61,7 +58,6 @@ class PlantNode : public runtime::Node {
   void after_step(const StepTiming& timing);
   void finish(const std::string& error);
   void publish_events(std::uint64_t now_ns);
-  void publish_safety_state(const PlantStatus& plant, std::uint64_t now_ns);
 
   std::string name_;
   double duration_s_;
@@ -71,7 +67,6 @@ class PlantNode : public runtime::Node {
   PlantSimulator sim_;            // loop thread only
   std::unique_ptr<Pacer> pacer_;  // loop thread only
   msg::Mode mode_ = msg::Mode::kLocked;  // loop thread: last applied
-  runtime::SupervisorWatch supervisor_;  // loop thread: the clamp driver's watch on ModeState
   std::vector<msg::Event> events_scratch_;  // loop thread, reserved
   std::vector<bus::Sample<msg::CoilCurrents>> currents_scratch_;  // loop thread, reserved
 
@@ -84,12 +79,9 @@ class PlantNode : public runtime::Node {
   std::uint64_t event_seq_ = 0;
   std::uint64_t last_truth_ns_ = 0;
   std::string truth_detail_;
-  std::optional<msg::SafetyState> last_safety_;  // as last published (stamp aside)
-  std::uint64_t last_safety_ns_ = 0;
 
   std::unique_ptr<bus::Writer<msg::SensorFrame>> frame_writer_;
   std::unique_ptr<bus::Writer<msg::Event>> event_writer_;
-  std::unique_ptr<bus::Writer<msg::SafetyState>> safety_writer_;
   runtime::LoopReport report_;
   runtime::LatestInput<msg::ModeState> mode_input_;
   std::unique_ptr<bus::Reader<msg::CoilCurrents>> currents_reader_;

@@ -19,7 +19,6 @@ struct PlantOptions {
   std::string gravity;      // "on" | "off" | "" (platform file decides)
   std::vector<std::string> faults;
   double watchdog_ms = 20.0;
-  double supervisor_silence_ms = 3000.0;  // clamp driver: no ModeState this long -> locks by itself
   std::uint64_t seed = 1;
   double resend_ms = 50.0;
   double give_up_ms = 1000.0;

@@ -26,8 +26,6 @@ inline constexpr std::uint32_t kFaultInjected = 1u << 2;  // an injected coil or
 inline constexpr std::uint32_t kEventWatchdog = 400;       // critical, text starts with "watchdog"
 inline constexpr std::uint32_t kEventContact = 510;        // error, end-stop contact
 inline constexpr std::uint32_t kEventFaultInjected = 600;  // warning, a scheduled fault became active
-inline constexpr std::uint32_t kEventSupervisorLost = 520;     // warning, the clamp driver locks by itself
-inline constexpr std::uint32_t kEventDriverClamped = 521;      // info, it closed the clamps at the centre, coils off
 
 // LOCKING: the clamps close only once the floater has been inside their
 // capture window around the centre, in pose and in velocity relative to the
@@ -62,9 +60,6 @@ struct PlantStatus {
   std::uint64_t frames = 0;
   bool locked = true;
   bool lifted_off = false;      // free and touching no end stop
-  bool contact = false;         // touching an end stop now
-  bool coils_energised = false; // some coil driver is driven with a non-zero current
-  bool supervisor_lost = false; // the clamp driver heard no ModeState for its bound
   bool watchdog_tripped = false;
   std::uint64_t contacts = 0;   // contact events since start
   std::uint8_t coil_health_mask = 0xFF;
@@ -72,13 +67,8 @@ struct PlantStatus {
   core::Pose relative{};        // true floater pose relative to the stator
 };
 
-// One line for HealthStatus.detail (never longer than msg::kDetailMax): for
-// people. Nothing decides anything from it; the typed facts are SafetyState.
+// One line for HealthStatus.detail (never longer than msg::kDetailMax).
 std::string summary(const PlantStatus& status);
-
-// The clamps', coil drivers' and end stops' facts as published on
-// mvip/safety_state (stamp_ns left 0 for the publisher).
-msg::SafetyState safety_state(const PlantStatus& status);
 
 class PlantSimulator {
  public:
@@ -96,13 +86,6 @@ class PlantSimulator {
   // LOCKING keeps it as it is and engages it once the floater is inside the
   // capture envelope; any other mode releases it unless the watchdog tripped.
   void set_mode(msg::Mode mode);
-  // The clamp driver's own fallback when it hears no ModeState (lost) or
-  // hears one again (not lost), before the mode it then applies: the node's
-  // SupervisorWatch says LOCKING for a floating platform, and the clamps close
-  // once the floater is centred and still (the capture window), as in any
-  // LOCKING. Then, with no mode manager to order LOCKED, the driver itself
-  // holds the coils off. Raises event 520 when lost, 521 when it clamped.
-  void set_supervisor_lost(bool lost, double silence_ms = 0.0);
 
   PlantStatus status() const;
   core::PlantState truth() const { return model_.state(); }
@@ -114,8 +97,6 @@ class PlantSimulator {
 
  private:
   void engage_lock();
-  bool coils_held_off() const { return watchdog_tripped_ || (supervisor_lost_ && locked_); }
-  void cut_coils();  // every driver to zero
   void capture_if_held(const core::PlantState& truth);
   void apply_due_faults();
   void check_watchdog();
@@ -137,8 +118,6 @@ class PlantSimulator {
   std::uint64_t dwell_frames_;
   std::uint64_t inside_frames_ = 0;  // consecutive frames inside the capture window
   bool watchdog_tripped_ = false;
-  bool supervisor_lost_ = false;  // the clamp driver's own lock: coils held off once clamped
-  bool coils_driven_ = false;     // the drivers' last command (after any hold-off) was not all zero
   bool contact_since_release_ = false;
   bool sensor_fault_active_ = false;
   std::uint64_t contacts_ = 0;

@@ -9,11 +9,10 @@
 //     repeat or an older sample is refused (the manager numbers every sample
 //     it writes, the 1 Hz repeat included);
 //   - a larger epoch is a restarted manager: followed from its first sample
-//     in a mode that never releases the clamps (LOCKED, EMERGENCY_LOCKED, or
-//     LOCKING, which a manager restarted over a floating platform starts in),
-//     so no new manager can make the platform float without having been seen
-//     to start in one; until then its samples are refused and, with no sample
-//     applied, the supervisor watches of control and the plant lock;
+//     in a clamped mode (LOCKED or EMERGENCY_LOCKED, where every manager
+//     starts), so no new manager can make the platform float without having
+//     been seen to start clamped; until then its samples are refused and,
+//     with no sample applied, control's supervisor watch locks;
 //   - a smaller epoch is a manager that was replaced: refused.
 #pragma once
 
@@ -28,11 +27,11 @@ class ModeStateSequence {
  public:
   enum class Verdict {
     kApplied,           // in sequence
-    kFollowed,          // the first sample, or a restarted manager's first one in a mode that keeps the clamps
+    kFollowed,          // the first sample, or a restarted manager's first clamped one
     kNoEpoch,           // refused: epoch 0
     kOutOfSequence,     // refused: seq not above the last applied one
     kStaleEpoch,        // refused: an earlier manager's
-    kUnclampedRestart,  // refused: a new manager's sample before one in LOCKED, LOCKING or EMERGENCY_LOCKED
+    kUnclampedRestart,  // refused: a new manager's sample before one in a clamped mode
   };
 
   // Judges `state` and, when applied, makes it the last one.

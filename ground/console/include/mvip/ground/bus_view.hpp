@@ -1,5 +1,5 @@
 // The console's ears: one Inbox per topic it shows (ModeState, HealthStatus,
-// CommandAck, Event, PlatformTelemetry, SafetyState), poured into a ConsoleState with the
+// CommandAck, Event, PlatformTelemetry), poured into a ConsoleState with the
 // console's clock as arrival time. The only DDS the screens ever see.
 #pragma once
 
@@ -38,7 +38,6 @@ class BusView {
   Inbox<msg::CommandAck> acks_;
   Inbox<msg::Event> events_;
   Inbox<msg::PlatformTelemetry> telemetry_;
-  Inbox<msg::SafetyState> safety_;
 };
 
 }  // namespace mvip::ground

@@ -48,7 +48,6 @@ class ConsoleState {
   // history delivered again); keeps the newest kEventsKept.
   void on_event(const msg::Event& event);
   void on_telemetry(const msg::PlatformTelemetry& sample, std::uint64_t heard_ns);
-  void on_safety(const msg::SafetyState& state) { safety_ = state; }
 
   const std::optional<msg::ModeState>& mode_state() const { return mode_state_; }
   std::uint64_t mode_states_refused() const { return sequence_.refused(); }
@@ -57,8 +56,6 @@ class ConsoleState {
   std::vector<msg::CommandAck> acks() const;
   const std::deque<msg::Event>& events() const { return events_; }
   const std::optional<HeardTelemetry>& telemetry() const { return telemetry_; }
-  // The plant's latest SafetyState: what the clamps and coils really do.
-  const std::optional<msg::SafetyState>& safety() const { return safety_; }
 
  private:
   std::optional<msg::ModeState> mode_state_;
@@ -68,7 +65,6 @@ class ConsoleState {
   std::deque<std::uint64_t> ack_order_;  // ids of acks_, first heard first
   std::deque<msg::Event> events_;
   std::optional<HeardTelemetry> telemetry_;
-  std::optional<msg::SafetyState> safety_;
 };
 
 }  // namespace mvip::ground

@@ -118,7 +118,6 @@ inline void check_bounds(const msg::WrenchCommand&) {}
 inline void check_bounds(const msg::CoilCurrents&) {}
 inline void check_bounds(const msg::ModeState&) {}
 inline void check_bounds(const msg::PlatformTelemetry&) {}
-inline void check_bounds(const msg::SafetyState&) {}
 void check_bounds(const msg::HealthStatus& sample);
 void check_bounds(const msg::ModeCommand& sample);
 void check_bounds(const msg::CommandAck& sample);

@@ -1,14 +1,13 @@
 // SupervisorWatch: no ModeState for the silence bound after the first one ->
-// the unsupervised fallback once (LOCKING from a floating mode, a clamped
-// mode kept); the next ModeState ends the silence.
-#include "mvip/runtime/supervisor_watch.hpp"
+// EMERGENCY_LOCKED once; the next ModeState ends the silence.
+#include "mvip/control/supervisor_watch.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <stdexcept>
 
-namespace mvip::runtime {
+namespace mvip::control {
 namespace {
 
 constexpr std::uint64_t kMs = 1'000'000;
@@ -22,32 +21,17 @@ msg::ModeState isolating() {
   return s;
 }
 
-TEST(SupervisorWatch, ReturnsToTheCentreUnderControlOnceWhenTheModeManagerFallsSilent) {
+TEST(SupervisorWatch, LocksOnceWhenTheModeManagerFallsSilent) {
   SupervisorWatch watch({1000.0});
   watch.heard(isolating(), 5000 * kMs);
   EXPECT_FALSE(watch.check(5999 * kMs)) << "inside the bound";
   const auto locked = watch.check(6000 * kMs);
   ASSERT_TRUE(locked);
-  EXPECT_EQ(locked->mode, msg::Mode::kLocking) << "a controlled, centred lock: never a clamp wherever it floats";
+  EXPECT_EQ(locked->mode, msg::Mode::kEmergencyLocked);
   EXPECT_EQ(locked->coil_health_mask, 0xFB) << "the coil mask is kept";
   EXPECT_EQ(locked->active_command_id, 0u) << "no command executes any more";
   EXPECT_TRUE(watch.silent());
   EXPECT_FALSE(watch.check(9000 * kMs)) << "once per silence";
-}
-
-TEST(SupervisorWatch, AClampedPlatformStaysAsItWasAndEveryFloatingModeBecomesLocking) {
-  EXPECT_EQ(unsupervised_mode(msg::Mode::kLocked), msg::Mode::kLocked);
-  EXPECT_EQ(unsupervised_mode(msg::Mode::kEmergencyLocked), msg::Mode::kEmergencyLocked);
-  for (auto m : {msg::Mode::kLevitate, msg::Mode::kIsolate, msg::Mode::kCalibrate, msg::Mode::kLocking}) {
-    EXPECT_EQ(unsupervised_mode(m), msg::Mode::kLocking) << msg::to_string(m);
-  }
-  SupervisorWatch watch({1000.0});
-  msg::ModeState locked = isolating();
-  locked.mode = msg::Mode::kLocked;
-  watch.heard(locked, 0);
-  const auto fallback = watch.check(1000 * kMs);
-  ASSERT_TRUE(fallback);
-  EXPECT_EQ(fallback->mode, msg::Mode::kLocked) << "a clamped platform is never released by the fallback";
 }
 
 TEST(SupervisorWatch, ANewModeStateEndsTheSilenceAndRearmsTheWatch) {
@@ -62,7 +46,7 @@ TEST(SupervisorWatch, ANewModeStateEndsTheSilenceAndRearmsTheWatch) {
 
 TEST(SupervisorWatch, StaysQuietBeforeTheFirstModeStateAndOnAClockStepBack) {
   SupervisorWatch watch({1000.0});
-  EXPECT_FALSE(watch.check(1'000'000 * kMs)) << "no supervisor yet: the component stays clamped anyway";
+  EXPECT_FALSE(watch.check(1'000'000 * kMs)) << "no supervisor yet: control is locked anyway";
   watch.heard(isolating(), 5000 * kMs);
   EXPECT_FALSE(watch.check(1000 * kMs));
   EXPECT_FALSE(watch.silent());
@@ -80,4 +64,4 @@ TEST(SupervisorWatch, RefusesABoundThatIsNotAPositiveNumberOfMilliseconds) {
 }
 
 }  // namespace
-}  // namespace mvip::runtime
+}  // namespace mvip::control

@@ -1,15 +1,10 @@
-#include "mvip/runtime/supervisor_watch.hpp"
+#include "mvip/control/supervisor_watch.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace mvip::runtime {
-
-msg::Mode unsupervised_mode(msg::Mode last) {
-  if (last == msg::Mode::kLocked || last == msg::Mode::kEmergencyLocked) return last;
-  return msg::Mode::kLocking;
-}
+namespace mvip::control {
 
 SupervisorWatch::SupervisorWatch(const SupervisorWatchConfig& config) {
   if (!std::isfinite(config.silence_ms) || config.silence_ms < 1.0) {
@@ -29,10 +24,10 @@ std::optional<msg::ModeState> SupervisorWatch::check(std::uint64_t now_ns) {
   // A clock that reads earlier than the last sample is no silence.
   if (!last_ || silent_ || now_ns < last_heard_ns_ || now_ns - last_heard_ns_ < silence_ns_) return std::nullopt;
   silent_ = true;
-  msg::ModeState fallback = *last_;
-  fallback.mode = unsupervised_mode(last_->mode);
-  fallback.active_command_id = 0;
-  return fallback;
+  msg::ModeState locked = *last_;
+  locked.mode = msg::Mode::kEmergencyLocked;
+  locked.active_command_id = 0;
+  return locked;
 }
 
-}  // namespace mvip::runtime
+}  // namespace mvip::control

@@ -118,6 +118,13 @@ std::uint64_t new_epoch() {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(wall).count()));
 }
 
+// A participant of the node's identity for the command intake alone, on
+// Fast DDS (health_node.hpp says why); null on Cyclone DDS.
+std::unique_ptr<bus::Participant> command_participant(const bus::Participant& node) {
+  if (node.stack() != bus::Stack::kFastDds) return nullptr;
+  return bus::create_participant(node.config());
+}
+
 bool listed(const std::vector<std::string>& names, const std::string& name) {
   for (const auto& n : names) {
     if (n == name) return true;
@@ -137,7 +144,9 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       mode_writer_(ctx.participant.create_writer(bus::topics::kModeState)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
       health_(ctx.participant, ctx.instance_name),
-      command_reader_(ctx.participant.create_reader(bus::topics::kModeCommand)),
+      command_participant_(command_participant(ctx.participant)),
+      command_reader_((command_participant_ ? *command_participant_ : ctx.participant)
+                          .create_reader(bus::topics::kModeCommand)),
       health_reader_(ctx.participant.create_reader(bus::topics::kHealthStatus)),
       // FDIR reads the 100 Hz monitor streams: health never pays for 2 kHz.
       estimate_reader_(ctx.participant.create_reader(bus::topics::kStateEstimateMonitor)),

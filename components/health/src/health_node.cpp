@@ -118,13 +118,6 @@ std::uint64_t new_epoch() {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(wall).count()));
 }
 
-// A participant of the node's identity for the command intake alone, on
-// Fast DDS (health_node.hpp says why); null on Cyclone DDS.
-std::unique_ptr<bus::Participant> command_participant(const bus::Participant& node) {
-  if (node.stack() != bus::Stack::kFastDds) return nullptr;
-  return bus::create_participant(node.config());
-}
-
 bool listed(const std::vector<std::string>& names, const std::string& name) {
   for (const auto& n : names) {
     if (n == name) return true;
@@ -144,9 +137,7 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
       mode_writer_(ctx.participant.create_writer(bus::topics::kModeState)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
       health_(ctx.participant, ctx.instance_name),
-      command_participant_(command_participant(ctx.participant)),
-      command_reader_((command_participant_ ? *command_participant_ : ctx.participant)
-                          .create_reader(bus::topics::kModeCommand)),
+      command_reader_(ctx.participant.create_reader(bus::topics::kModeCommand)),
       health_reader_(ctx.participant.create_reader(bus::topics::kHealthStatus)),
       // FDIR reads the 100 Hz monitor streams: health never pays for 2 kHz.
       estimate_reader_(ctx.participant.create_reader(bus::topics::kStateEstimateMonitor)),
@@ -157,9 +148,6 @@ HealthNode::HealthNode(const runtime::NodeContext& ctx, const HealthOptions& opt
   inputs_.loop_rate_hz = ctx.platform.control.loop_rate_hz;
   if (!(options.startup_grace_s >= 0.0) || !(options.mode_state_period_s > 0.0)) {
     throw std::invalid_argument("HealthOptions: startup_grace_s must be >= 0 and mode_state_period_s > 0");
-  }
-  if (options.intake.max_commands_per_step == 0) {
-    throw std::invalid_argument("HealthOptions: intake.max_commands_per_step must be > 0 (0 would never take a command)");
   }
 }
 
@@ -206,7 +194,7 @@ void HealthNode::take_loop_streams(std::uint64_t now_ns) {
 
 void HealthNode::take_commands(std::uint64_t now_ns) {
   std::vector<msg::ModeCommand> commands;
-  command_reader_->take_data(commands, options_.intake.max_commands_per_step);
+  command_reader_->take_data(commands);
   for (const auto& cmd : commands) {
     auto outcome = intake_.handle(manager_, cmd, now_ns);
     const bool rejected = outcome.acks.size() == 1 && outcome.acks[0].stage == msg::AckStage::kRejected;

@@ -141,17 +141,6 @@ class HealthNode : public runtime::Node {
   std::unique_ptr<bus::Writer<msg::ModeState>> mode_writer_;
   std::unique_ptr<bus::Writer<msg::Event>> event_writer_;
   runtime::HealthReporter health_;
-  // Commands arrive on a participant of their own (the same identity). On
-  // Fast DDS each participant has its own receive socket and thread, so a
-  // command flood cannot overflow the socket FDIR's heartbeats arrive on:
-  // shared, a 100,000-command flood on a loaded machine dropped HealthStatus
-  // samples whose reliable repair came with the writer's 3 s heartbeat ("no
-  // heartbeat for 3010 ms", an emergency lock). Not on Cyclone DDS: it
-  // receives for all participants of a process on one thread anyway (and
-  // kept up with the flood), and 0.10.2 crashes in its security handshake
-  // thread ("fsm", libddsc) with two secured participants in one process.
-  // Null there: commands are read on the node's own participant.
-  std::unique_ptr<bus::Participant> command_participant_;
   std::unique_ptr<bus::Reader<msg::ModeCommand>> command_reader_;
   std::unique_ptr<bus::Reader<msg::HealthStatus>> health_reader_;
   std::unique_ptr<bus::Reader<msg::StateEstimate>> estimate_reader_;

@@ -42,11 +42,6 @@ struct CommandCounters {
 struct CommandIntakeConfig {
   CommandGateConfig gate{};
   std::uint32_t log_lines_per_s = 5;  // rejected and duplicate commands, together
-  // Commands judged per 10 ms health step (3,200/s, far above what consoles
-  // may send: gate.rate_per_s per issuer). A flood waits in the reader, whose
-  // full history holds the flooder's writer back, instead of stretching the
-  // step that also runs FDIR (256 at once took FDIR from 100 to ~7 steps/s).
-  std::uint32_t max_commands_per_step = 32;
 };
 
 class CommandIntake {

@@ -28,9 +28,12 @@ std::string become_idle_poller(int cpu) {
   return {};
 }
 
-void poll_until(const std::atomic<bool>& stop, std::chrono::steady_clock::time_point until) {
+// Spins until stopped, until another poller failed (a half-awake host would
+// hide the cause), or until `until`.
+void poll_until(const std::atomic<bool>& stop, const std::atomic<bool>& failed,
+                std::chrono::steady_clock::time_point until) {
   using clock = std::chrono::steady_clock;
-  while (!stop.load(std::memory_order_relaxed) && clock::now() < until) {
+  while (!stop.load(std::memory_order_relaxed) && !failed.load(std::memory_order_relaxed) && clock::now() < until) {
     for (int i = 0; i < 4096; ++i) __builtin_ia32_pause();  // spin without hammering the clock
   }
 }
@@ -88,10 +91,7 @@ void poll_cpus(const CpuPollerOptions& options, const std::atomic<bool>& stop) {
         failed.store(true);
         return;
       }
-      // One failed poller stops all: a half-awake host would hide the cause.
-      while (!failed.load() && !stop.load(std::memory_order_relaxed) && std::chrono::steady_clock::now() < until) {
-        poll_until(stop, std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
-      }
+      poll_until(stop, failed, until);
     });
   }
   for (auto& t : pollers) t.join();

@@ -5,8 +5,7 @@
 namespace mvip::plant {
 namespace {
 
-// Behind by more than this many periods: re-anchor instead of bursting frames
-// to catch up (a burst would hand the controller stale, bunched samples).
+// Behind by more than this many intervals: re-anchor (Beat).
 constexpr std::uint64_t kMaxLagPeriods = 10;
 
 void apply_mode(PlantSimulator& sim, PacerIo& io) {
@@ -15,25 +14,35 @@ void apply_mode(PlantSimulator& sim, PacerIo& io) {
 
 }  // namespace
 
-RealtimePacer::RealtimePacer(std::uint64_t period_ns) : period_ns_(period_ns) {
-  if (period_ns == 0) throw std::invalid_argument("RealtimePacer: period_ns must be > 0");
+Beat::Beat(std::uint64_t interval_ns) : interval_ns_(interval_ns) {
+  if (interval_ns == 0) throw std::invalid_argument("pacer: the frame interval must be > 0");
 }
 
-StepTiming RealtimePacer::step(PlantSimulator& sim, PacerIo& io) {
-  if (next_ns_ == 0) next_ns_ = io.now_ns() + period_ns_;
+std::uint64_t Beat::wait(PacerIo& io) {
+  if (next_ns_ == 0) next_ns_ = io.now_ns() + interval_ns_;
   io.sleep_until(next_ns_);
+  return next_ns_;
+}
+
+void Beat::advance(std::uint64_t now_ns) {
+  next_ns_ += interval_ns_;
+  if (now_ns > next_ns_ + kMaxLagPeriods * interval_ns_) {
+    next_ns_ = now_ns + interval_ns_;
+    ++overruns_;
+  }
+}
+
+RealtimePacer::RealtimePacer(std::uint64_t period_ns) : beat_(period_ns) {}
+
+StepTiming RealtimePacer::step(PlantSimulator& sim, PacerIo& io) {
+  const std::uint64_t due = beat_.wait(io);
   apply_mode(sim, io);
   if (const auto currents = io.take_currents()) sim.apply(*currents);
   msg::SensorFrame frame = sim.next_frame();
   frame.stamp_ns = io.now_ns();
   io.publish(frame);
-  const StepTiming timing{next_ns_, frame.stamp_ns};
-  next_ns_ += period_ns_;
-  if (const std::uint64_t now = io.now_ns(); now > next_ns_ + kMaxLagPeriods * period_ns_) {
-    next_ns_ = now + period_ns_;
-    ++overruns_;
-  }
-  return timing;
+  beat_.advance(io.now_ns());
+  return {due, frame.stamp_ns};
 }
 
 LockstepPacer::LockstepPacer(const LockstepConfig& config) : config_(config) {
@@ -41,13 +50,22 @@ LockstepPacer::LockstepPacer(const LockstepConfig& config) : config_(config) {
     throw std::invalid_argument("LockstepPacer: resend_after_ns, give_up_after_ns and first_answer_within_ns must be > 0");
   if (config.resend_after_ns > config.give_up_after_ns)
     throw std::invalid_argument("LockstepPacer: resend_after_ns must not exceed give_up_after_ns");
+  if (config.min_frame_interval_ns > 0) beat_.emplace(config.min_frame_interval_ns);
 }
 
 StepTiming LockstepPacer::step(PlantSimulator& sim, PacerIo& io) {
+  if (beat_) beat_->wait(io);
   apply_mode(sim, io);
   msg::SensorFrame frame = sim.next_frame();
   frame.stamp_ns = io.now_ns();
   io.publish(frame);
+  await_answer(sim, io, frame);
+  const std::uint64_t done = io.now_ns();
+  if (beat_) beat_->advance(done);
+  return {frame.stamp_ns, done};
+}
+
+void LockstepPacer::await_answer(PlantSimulator& sim, PacerIo& io, const msg::SensorFrame& frame) {
   const std::uint64_t start = frame.stamp_ns;
   const std::uint64_t bound = answered_once_ ? config_.give_up_after_ns : config_.first_answer_within_ns;
   std::uint64_t last_sent = start;
@@ -55,7 +73,7 @@ StepTiming LockstepPacer::step(PlantSimulator& sim, PacerIo& io) {
     if (const auto currents = io.take_currents(); currents && currents->sensor_seq == frame.seq) {
       sim.apply(*currents);
       answered_once_ = true;
-      return {start, io.now_ns()};
+      return;
     }
     const std::uint64_t now = io.now_ns();
     if (now - start >= bound)

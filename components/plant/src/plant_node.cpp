@@ -89,10 +89,11 @@ PlantNode::PlantNode(const runtime::NodeContext& ctx, const PlantOptions& option
     : name_(ctx.instance_name),
       duration_s_(options.duration_s),
       lockstep_(options.pacing == "lockstep"),
-      peer_wait_ns_(options.lockstep_config().first_answer_within_ns),
+      peer_wait_ns_(options.lockstep_config(runtime::loop_period_ns(ctx.platform)).first_answer_within_ns),
       outcome_(outcome),
       sim_(ctx.platform, options.simulator_config()),
-      pacer_(make_pacer(options.pacing, runtime::loop_period_ns(ctx.platform), options.lockstep_config())),
+      pacer_(make_pacer(options.pacing, runtime::loop_period_ns(ctx.platform),
+                        options.lockstep_config(runtime::loop_period_ns(ctx.platform)))),
       status_(LoopStatus{sim_.status(), msg::Mode::kLocked, false}),
       frame_writer_(ctx.participant.create_writer(bus::topics::kSensorFrame)),
       event_writer_(ctx.participant.create_writer(bus::topics::kEvent)),
@@ -101,7 +102,8 @@ PlantNode::PlantNode(const runtime::NodeContext& ctx, const PlantOptions& option
       currents_reader_(ctx.participant.create_reader(bus::topics::kCoilCurrents)) {
   events_scratch_.reserve(256);
   currents_scratch_.reserve(kMaxTake);
-  spdlog::info("{}: pacing {}, excitation {}, {} scheduled fault(s), duration {} s", name_, pacer_->name(),
+  spdlog::info("{}: pacing {}{}, excitation {}, {} scheduled fault(s), duration {} s", name_, pacer_->name(),
+               options.max_speed > 0 ? fmt::format(" at most {}x real time", options.max_speed) : "",
                options.excitation, options.faults.size(), duration_s_);
   loop_thread_ = std::make_unique<runtime::LoopThread>("loop-" + name_, ctx.realtime,
                                                        [this](const std::atomic<bool>& stop) { run_loop(stop); });

@@ -1,5 +1,6 @@
 #include "mvip/plant/plant_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -48,6 +49,9 @@ void PlantOptions::add_to(CLI::App& app) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--lockstep-first-answer-s", first_answer_s, "lock-step: bound for the first frame (peers starting)")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--lockstep-max-speed", max_speed,
+                 "lock-step: the platform's clock runs at most this many times real time (0: as fast as answered)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
 }
 
 PlantSimulatorConfig PlantOptions::simulator_config() const {
@@ -62,9 +66,16 @@ PlantSimulatorConfig PlantOptions::simulator_config() const {
   return c;
 }
 
-LockstepConfig PlantOptions::lockstep_config() const {
-  return LockstepConfig{to_ns(resend_ms, "--lockstep-resend-ms"), to_ns(give_up_ms, "--lockstep-give-up-ms"),
-                        to_ns(first_answer_s * 1e3, "--lockstep-first-answer-s")};
+LockstepConfig PlantOptions::lockstep_config(std::uint64_t period_ns) const {
+  LockstepConfig c{to_ns(resend_ms, "--lockstep-resend-ms"), to_ns(give_up_ms, "--lockstep-give-up-ms"),
+                   to_ns(first_answer_s * 1e3, "--lockstep-first-answer-s")};
+  if (!std::isfinite(max_speed) || max_speed < 0)
+    throw std::invalid_argument("--lockstep-max-speed must be 0 (no cap) or a positive factor");
+  if (max_speed == 0) return c;
+  if (pacing != "lockstep") throw std::invalid_argument("--lockstep-max-speed needs --pacing lockstep");
+  const double interval = std::round(static_cast<double>(period_ns) / max_speed);
+  c.min_frame_interval_ns = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(interval));
+  return c;
 }
 
 }  // namespace mvip::plant

@@ -147,6 +147,36 @@ TEST_F(LockstepPacerTest, AppliesTheModeBeforeTheFrame) {
   EXPECT_FALSE(sim.status().locked);
 }
 
+TEST_F(LockstepPacerTest, CappedAtRealTimeItPublishesNoFasterThanThePeriod) {
+  LockstepConfig capped;
+  capped.min_frame_interval_ns = kPeriod;
+  LockstepPacer capped_pacer(capped);
+  io.answer_after(kPeriod / 10);  // the loop answers ten times faster than real time
+  const std::uint64_t t0 = io.now;
+  for (int k = 0; k < 4; ++k) capped_pacer.step(sim, io);
+  ASSERT_EQ(io.published.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(io.published[k].stamp_ns, t0 + (k + 1) * kPeriod) << k;
+  EXPECT_DOUBLE_EQ(sim.time_s(), 4 * sim.period_s());  // platform time == wall time
+}
+
+TEST_F(LockstepPacerTest, CappedItWaitsOutAStalledLoopAndThenDoesNotBurst) {
+  LockstepConfig capped;
+  capped.min_frame_interval_ns = kPeriod;
+  LockstepPacer capped_pacer(capped);
+  io.answer_after(kPeriod / 10);
+  capped_pacer.step(sim, io);
+  io.answer_after(40 * kMs);  // the flight software frozen for 40 ms: the frame waits, no watchdog
+  capped_pacer.step(sim, io);
+  const std::uint64_t after_stall = io.now;
+  io.answer_after(kPeriod / 10);
+  capped_pacer.step(sim, io);
+  capped_pacer.step(sim, io);
+  EXPECT_EQ(io.published[2].stamp_ns, after_stall + kPeriod);  // re-anchored on the present
+  EXPECT_EQ(io.published[3].stamp_ns, after_stall + 2 * kPeriod);
+  EXPECT_EQ(capped_pacer.resends(), 0u);
+  EXPECT_DOUBLE_EQ(sim.time_s(), 4 * sim.period_s());
+}
+
 TEST(LockstepPacerConfig, RefusesZeroOrInconsistentBounds) {
   EXPECT_THROW(LockstepPacer(LockstepConfig{0, kMs, kMs}), std::invalid_argument);
   EXPECT_THROW(LockstepPacer(LockstepConfig{2 * kMs, kMs, kMs}), std::invalid_argument);

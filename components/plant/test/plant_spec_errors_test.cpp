@@ -98,7 +98,27 @@ TEST_F(PlantCommandLine, AcceptsTheDocumentedForms) {
   EXPECT_EQ(config.gravity, std::optional<bool>(true));
   EXPECT_EQ(config.excitation, "sine:x:0.98:3");
   EXPECT_EQ(options.pacing, "lockstep");
-  EXPECT_EQ(options.lockstep_config().resend_after_ns, 50'000'000u);
+  EXPECT_EQ(options.lockstep_config(500'000).resend_after_ns, 50'000'000u);
+  EXPECT_EQ(options.lockstep_config(500'000).min_frame_interval_ns, 0u);  // no cap unless asked
+}
+
+TEST_F(PlantCommandLine, ACapOnTheLockstepClockIsAnIntervalBetweenFrames) {
+  EXPECT_EQ(refusal({"--pacing", "lockstep", "--lockstep-max-speed", "1"}), "");
+  EXPECT_EQ(options.lockstep_config(500'000).min_frame_interval_ns, 500'000u);  // real time: one period
+  options.max_speed = 2.0;
+  EXPECT_EQ(options.lockstep_config(500'000).min_frame_interval_ns, 250'000u);
+}
+
+TEST_F(PlantCommandLine, RefusesACapItCannotKeep) {
+  EXPECT_NE(refusal({"--pacing", "lockstep", "--lockstep-max-speed", "-1"}), "");
+  EXPECT_NE(refusal({"--pacing", "lockstep", "--lockstep-max-speed", "fast"}), "");
+  ASSERT_EQ(refusal({"--pacing", "realtime", "--lockstep-max-speed", "1"}), "");
+  try {
+    options.lockstep_config(500'000);
+    ADD_FAILURE() << "a cap on real-time pacing was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("needs --pacing lockstep"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(PlantCommandLine, RefusesBadSpecsWithTheParsersMessage) {

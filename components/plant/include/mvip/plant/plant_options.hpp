@@ -23,11 +23,12 @@ struct PlantOptions {
   double resend_ms = 50.0;
   double give_up_ms = 1000.0;
   double first_answer_s = 10.0;
+  double max_speed = 0.0;  // lock-step: cap on the platform clock, times real time; 0 = none
 
   void add_to(CLI::App& app);
   // Throws std::invalid_argument (naming the option) on a bad value.
   PlantSimulatorConfig simulator_config() const;
-  LockstepConfig lockstep_config() const;
+  LockstepConfig lockstep_config(std::uint64_t period_ns) const;
 };
 
 }  // namespace mvip::plant

@@ -29,6 +29,11 @@ struct Session {
     s.default_stack = env.dds;
     s.pacing = plan.pacing;
     s.plant_args = plan.plant_args;
+    // The bring-up is commanded on the wall clock: a platform clock running
+    // faster than real time could pass the excitation's onset before ISOLATE
+    // (it did: "ISOLATE reached at 11.95 s, after the planned 10 s", 2 of 3
+    // runs on an idle machine). Capped, platform time never leads wall time.
+    if (plan.pacing == "lockstep") s.plant_args.insert(s.plant_args.begin(), {"--lockstep-max-speed", "1"});
     s.args["control"] = plan.control_args;
     s.run_for_s = plan.end_s * 3.0 + 120.0;  // a bound, not a schedule: the runner stops them
     return s;
@@ -73,8 +78,8 @@ std::string bring_up(Session& s, const RunPlan& plan, RunOutcome& out) {
   return {};
 }
 
-// Until the platform's clock passes end_s; bounded by wall time (lock-step is
-// ~1.4x real time here, real time is 1x; three times the run is a stall).
+// Until the platform's clock passes end_s; bounded by wall time (both pacings
+// run at most at real time; three times the run is a stall).
 std::string run_to_end(Session& s, const RunPlan& plan) {
   const auto bound = Clock::now() + std::chrono::seconds(static_cast<int>(plan.end_s * 3.0 + 60.0));
   while (s.platform_s() < plan.end_s) {

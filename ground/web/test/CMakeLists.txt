@@ -9,12 +9,11 @@ add_test(NAME web_console_in_a_browser
   COMMAND ${MVIP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/web_console_browser_test.mjs ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser 52)
 # Serial: the flight processes' SCHED_FIFO loops plus another test's would
-# starve the browser's renderer on two cores. It is also the check that a
-# busy normal program beside the flight software (Chromium rendering Open
-# MCT) delays neither FDIR's evidence nor a loop hop: before the supervision
-# and DDS threads ran at SCHED_FIFO, health emergency-locked here 1 s into
-# ISOLATE ("state_estimate silent for 61.56 ms"; docs/deployment.md,
-# "Real-time settings").
+# starve the browser's renderer on two cores. The plant runs in lock-step at
+# most at real time (the test's header says why); that a busy normal program
+# beside the flight software delays neither FDIR's evidence nor a loop hop in
+# real time is measured by the soak (tests/soak/run-soak.sh --stress-cpus;
+# docs/deployment.md, "Real-time settings"), not asserted here.
 set_tests_properties(web_console_in_a_browser PROPERTIES LABELS web TIMEOUT 240 RUN_SERIAL TRUE
   RESOURCE_LOCK mvip_dds_domain_52)
 

@@ -20,14 +20,32 @@ rmSync(out, { recursive: true, force: true });
 mkdirSync(out, { recursive: true });
 const children = [];
 const step = (text) => console.log(`[${new Date().toISOString()}] ${text}`);
-// The shipped descriptor with the worst-case shake from 40 s instead of 20 s:
-// the operator's order is isolate first, then the station may shake
-// (docs/operations.md, "Settled"), and a page slowed by a loaded machine
-// must not turn that into a race with the shake's onset.
+// The shipped descriptor with two changes:
+// - the worst-case shake from 40 s instead of 20 s: the operator's order is
+//   isolate first, then the station may shake (docs/operations.md,
+//   "Settled"), and a page slowed by a loaded machine must not turn that
+//   into a race with the shake's onset;
+// - the plant in lock-step at most at real time, with health's loop-silence
+//   bound at 3 s as in every lock-step test: this test is about the console,
+//   and this host freezes a thread for 20-100 ms now and then
+//   (docs/reliability.md, "Known hazard"), which in real time ends in the
+//   plant's 20 ms watchdog (CI, 2026-12-25: 3 s into ISOLATE). Paced so, a
+//   stall delays the simulated world instead; the real-time hold beside a
+//   busy program is measured by tests/soak/run-soak.sh --stress-cpus.
 const descriptor = `${out}/sim-single-host.yaml`;
 const shipped = readFileSync(`${source}/deployment/sim-single-host.yaml`, "utf8");
-if (!shipped.includes("worst-case:x@20")) throw new Error("the shipped descriptor no longer shakes from 20 s: update this test");
-writeFileSync(descriptor, shipped.replace("worst-case:x@20", "worst-case:x@40"));
+const edits = [
+  ['parameters: {pacing: realtime, excitation: "worst-case:x@20"}',
+    'parameters: {pacing: lockstep, lockstep-max-speed: 1, excitation: "worst-case:x@40"}'],
+  ["{name: health, partition: flight, component: health,",
+    "{name: health, partition: flight, components: [{component: health, parameters: {loop-silence-ms: 3000}}],"],
+];
+let edited = shipped;
+for (const [from, to] of edits) {
+  if (!edited.includes(from)) throw new Error(`the shipped descriptor no longer has '${from}': update this test`);
+  edited = edited.replace(from, to);
+}
+writeFileSync(descriptor, edited);
 // Secured as shipped (docs/security.md): the identities of every process of
 // the descriptor, the console's and the recorder's included, are made before
 // anything starts, so that the page's server can join before the flight system.

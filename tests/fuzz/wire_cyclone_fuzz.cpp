@@ -18,26 +18,30 @@
 
 namespace {
 
-constexpr std::uint32_t kXcdr1 = 1, kXcdr2 = 2;  // CDR_ENC_VERSION_1/2 of dds/ddsi/q_protocol.h
+constexpr std::uint32_t kXcdr1 = 1;  // CDR_ENC_VERSION_1 of dds/ddsi/q_protocol.h
 
 struct Encapsulation {
   bool byte_swap;
   std::uint32_t xcdr_version;
 };
 
-// Cyclone's plain encodings (our types are @final): XCDR1 either byte
-// order, XCDR2 little endian. Not XCDR2 big endian (0x0006): Cyclone 0.10.2
-// itself writes past such a payload when it ends inside a field (it swaps
-// the field in place before checking that it fits, by up to the length of
-// a sequence) and then refuses it; a defect of the library, not of our code
-// (docs/security.md "Fuzzing", regressions/wire_cyclone), so it is left out
-// to let the fuzzer look for ours.
+// What our writers send (every type is @final): XCDR1, either byte order.
+// Not XCDR2, although Cyclone 0.10.2 accepts it from a peer, because the
+// library itself mishandles it (docs/security.md "Fuzzing",
+// regressions/wire_cyclone), a defect of the library, not of our code:
+// - big endian (0x0006): it writes past a payload that ends inside a field
+//   (it swaps the field in place before checking that it fits, by up to the
+//   length of a sequence), and then refuses it;
+// - little endian (0x0007): dds_stream_normalize_data accepted a
+//   CalibrationResult whose residual_history claims 127 doubles with room
+//   for 64, and dds_stream_read then copied 1016 bytes from past the end of
+//   the buffer.
+// Left out, so that the fuzzer looks for ours.
 std::optional<Encapsulation> plain_encoding(mvip::fuzz::Bytes cdr) {
   if (cdr.size() < 4 || cdr[0] != 0) return std::nullopt;
   switch (cdr[1]) {
     case 0x00: return Encapsulation{true, kXcdr1};
     case 0x01: return Encapsulation{false, kXcdr1};
-    case 0x07: return Encapsulation{false, kXcdr2};
     default: return std::nullopt;
   }
 }

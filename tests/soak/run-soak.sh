@@ -59,9 +59,13 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# DDS Security: the launcher makes the identities in $OUT/run/security; the
-# console and the recorder use theirs from there (docs/security.md).
-export MVIP_SECURITY=on MVIP_SECURITY_DIR="$OUT/run/security"
+# DDS Security: the identities of the descriptor's processes, the console's
+# and the recorder's are made before anything starts (docs/security.md); the
+# recorder starts beside the launcher and once found its file missing, so
+# that the soak had no events.json.
+export MVIP_SECURITY=on MVIP_SECURITY_DIR="$OUT/security"
+"$BUILD/deployment/pki/mvip-pki" init --dir "$MVIP_SECURITY_DIR" "$DESCRIPTOR" --domain "$DOMAIN" >"$OUT/pki.log" 2>&1 ||
+  { echo "run-soak: mvip-pki init failed (see $OUT/pki.log)" >&2; exit 1; }
 ground() { "$BUILD/ground/console/mvip-ground" "$@" --dds "$GROUND_DDS" --domain "$DOMAIN"; }
 command_mode() {  # command_mode MODE: one command, its exit code in commands.tsv
   local rc=0 t
@@ -72,7 +76,7 @@ command_mode() {  # command_mode MODE: one command, its exit code in commands.ts
 }
 
 "$BUILD/deployment/launcher/mvip-launch" "$DESCRIPTOR" --domain "$DOMAIN" --run-for "$RUN_FOR" \
-  --run-dir "$OUT/run" --build-dir "$BUILD" >"$OUT/launcher.log" 2>&1 &
+  --run-dir "$OUT/run" --build-dir "$BUILD" --security-dir "$MVIP_SECURITY_DIR" >"$OUT/launcher.log" 2>&1 &
 PIDS+=($!)
 # The ground's record of what happened: every event, ack and mode change.
 "$BUILD/ground/archive/mvip-record" --dds "$GROUND_DDS" --domain "$DOMAIN" --log-level warn \

@@ -18,7 +18,14 @@ ReplaySchedule::ReplaySchedule(std::int64_t first_receive_ns, std::optional<doub
 
 std::chrono::nanoseconds ReplaySchedule::due(std::int64_t receive_ns) const {
   if (!rate_) return std::chrono::nanoseconds(0);
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(receive_ns - first_) / *rate_));
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(receive_ns - first_) / *rate_)) +
+         slipped_;
+}
+
+void ReplaySchedule::sent_late(std::chrono::nanoseconds late) {
+  if (!rate_ || late <= kMaxLag) return;
+  slipped_ += late;
+  ++slips_;
 }
 
 TimingSummary summarize(std::vector<std::int64_t> errors_ns) {
@@ -110,11 +117,17 @@ ReplayReport replay(ArchiveReader& archive, bus::Participant& participant, const
       }
       const auto due = loop_start + schedule->due(s.receive_ns);
       if (options.rate) std::this_thread::sleep_until(due);
-      errors.push_back((std::chrono::steady_clock::now() - due).count());
+      const auto late = std::chrono::steady_clock::now() - due;
+      errors.push_back(late.count());
+      schedule->sent_late(late);
       publishers.at(s.topic_id)->publish(s.cdr);
       ++report.sent;
       return !runtime::shutdown_requested();
     });
+    if (schedule) {
+      report.slips += schedule->slips();
+      report.slipped_ms += std::chrono::duration<double, std::milli>(schedule->slipped()).count();
+    }
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::this_thread::sleep_for(options.linger);

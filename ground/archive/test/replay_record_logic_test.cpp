@@ -53,6 +53,23 @@ TEST(ReplaySchedule, ScalesRecordedOffsetsByTheRate) {
   EXPECT_THROW(ReplaySchedule(0, -1.0), ArchiveError);
 }
 
+TEST(ReplaySchedule, AStallShiftsTheRestInsteadOfBurstingIt) {
+  using std::chrono::milliseconds;
+  ReplaySchedule s(0, 1.0);
+  s.sent_late(milliseconds(2));  // within kMaxLag: catch up, nothing moves
+  EXPECT_EQ(s.due(10'000'000), milliseconds(10));
+  EXPECT_EQ(s.slips(), 0u);
+  s.sent_late(milliseconds(31));  // a stall: the following samples keep their spacing, 31 ms later
+  EXPECT_EQ(s.due(10'000'000), milliseconds(41));
+  EXPECT_EQ(s.due(10'500'000) - s.due(10'000'000), std::chrono::microseconds(500));
+  EXPECT_EQ(s.slips(), 1u);
+  EXPECT_EQ(s.slipped(), milliseconds(31));
+  ReplaySchedule max(0, std::nullopt);  // as fast as possible: nothing is ever late
+  max.sent_late(milliseconds(100));
+  EXPECT_EQ(max.due(10'000'000).count(), 0);
+  EXPECT_EQ(max.slips(), 0u);
+}
+
 TEST(TimingSummary, NearestRankPercentilesInMicroseconds) {
   std::vector<std::int64_t> errors;
   for (int i = 1; i <= 100; ++i) errors.push_back(i * 1000);

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
     if (options.rate) {
       std::cout << "; timing error (actual - scheduled): p50 " << report.timing.p50_us << " us, p99 "
                 << report.timing.p99_us << " us, max " << report.timing.max_us << " us";
+      if (report.slips > 0)
+        std::cout << "; " << report.slips << " stall(s) shifted the rest of the schedule by " << report.slipped_ms
+                  << " ms in all";
     }
     std::cout << std::endl;
     return 0;

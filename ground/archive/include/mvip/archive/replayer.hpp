@@ -17,15 +17,29 @@ namespace mvip::archive {
 
 // Send time of every sample relative to the start of the replay: recorded
 // offset from the first sample divided by the rate (no rate: as fast as
-// possible, everything due at once).
+// possible, everything due at once), plus the time lost to stalls. A send
+// more than kMaxLag late shifts the rest of the schedule by its lateness
+// instead of bursting the overdue samples: a burst of a 2 kHz stream after
+// a 31 ms stall of the replayer overflowed a best-effort reader (CI,
+// 2026-12-25: "readers lost 23"), and a receiver should see the recorded
+// spacing, late, rather than stale samples bunched.
 class ReplaySchedule {
  public:
+  static constexpr std::chrono::nanoseconds kMaxLag = std::chrono::milliseconds(5);
+
   ReplaySchedule(std::int64_t first_receive_ns, std::optional<double> rate);  // rate > 0
   std::chrono::nanoseconds due(std::int64_t receive_ns) const;
+  // A sample went out `late` after its due time: past kMaxLag, the rest of
+  // the schedule moves by it (counted). Nothing moves at --rate max.
+  void sent_late(std::chrono::nanoseconds late);
+  std::uint64_t slips() const { return slips_; }
+  std::chrono::nanoseconds slipped() const { return slipped_; }
 
  private:
   std::int64_t first_;
   std::optional<double> rate_;
+  std::uint64_t slips_ = 0;
+  std::chrono::nanoseconds slipped_{0};
 };
 
 struct TimingSummary {
@@ -52,6 +66,8 @@ struct ReplayReport {
   std::uint64_t sent = 0;
   double seconds = 0;
   TimingSummary timing;
+  std::uint64_t slips = 0;          // stalls the schedule was shifted after (ReplaySchedule)
+  double slipped_ms = 0;            // by this much in all
   std::vector<std::string> topics_without_readers;
 };
 

@@ -2,8 +2,9 @@
 // take the mode and currents that arrived, advance the simulator one frame,
 // publish it. RealtimePacer holds the 2 kHz beat on the clock; LockstepPacer
 // waits for each frame's answer instead (deterministic; as fast as the loop
-// answers, or capped at a multiple of real time). Both talk to the world only through PacerIo, which the node
-// implements on the bus and tests implement with a fake clock and transport.
+// answers, or capped at a multiple of real time). Both talk to the world
+// only through PacerIo, which the node implements on the bus and tests
+// implement with a fake clock and transport.
 #pragma once
 
 #include <cstdint>
